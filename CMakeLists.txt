@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(glidesim VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GLIDESIM_WERROR "Treat warnings as errors" OFF)
+option(GLIDESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLIDESIM_RENDER "Build the OpenGL renderer" ON)
+
+# -ffp-contract=off: no fused multiply-add contraction, so results do not
+# depend on which instructions the compiler picks (determinism, see docs/model.md).
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
+if(GLIDESIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(GLIDESIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O2")
+
+add_compile_definitions(GLIDESIM_VERSION="${PROJECT_VERSION}"
+                        GLIDESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_package(PkgConfig REQUIRED)
+
+enable_testing()
+
+add_subdirectory(sim)
+add_subdirectory(scene)
+if(EXISTS ${PROJECT_SOURCE_DIR}/plot/CMakeLists.txt)
+  add_subdirectory(plot)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/imgcheck/CMakeLists.txt)
+  add_subdirectory(imgcheck)
+endif()
+if(GLIDESIM_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+add_subdirectory(app)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,43 @@
+/* glidesim: the command-line front end. Dispatches to the sub-commands of
+ * commands.h; everything else lives in the libraries. */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+
+static const gs_command COMMANDS[] = {
+    {"run", "simulate a scene and write timeseries.csv and summary.json", gs_cmd_run},
+};
+static const int N_COMMANDS = (int)(sizeof COMMANDS / sizeof COMMANDS[0]);
+
+static void usage(FILE *f)
+{
+    fprintf(f, "glidesim %s - wave glider simulator (Li, Gu & Zhu 2025 model)\n\n", GLIDESIM_VERSION);
+    fprintf(f, "usage: glidesim <command> [options]\n\ncommands:\n");
+    for (int i = 0; i < N_COMMANDS; i++)
+        fprintf(f, "  %-10s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
+    fprintf(f, "\n  glidesim <command> --help   options of one command\n"
+               "  glidesim --version          print the version\n\n"
+               "exit status: 0 success, 1 a run failed, 2 bad input\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+        usage(stdout);
+        return 0;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("glidesim %s\n", GLIDESIM_VERSION);
+        return 0;
+    }
+    for (int i = 0; i < N_COMMANDS; i++)
+        if (!strcmp(argv[1], COMMANDS[i].name))
+            return COMMANDS[i].main(argc - 1, argv + 1);
+    fprintf(stderr, "glidesim: unknown command '%s' (see glidesim --help)\n", argv[1]);
+    return 2;
+}

@@ -1,0 +1,150 @@
+/* detmath: deterministic elementary functions; see detmath.h for why.
+ * Range reduction is Cody-Waite with constants split so that n*P_i is exact;
+ * the polynomials are plain Taylor series taken far enough that truncation is
+ * below 1e-17 on the reduced interval. */
+#include "detmath.h"
+
+#include <stdint.h>
+#include <string.h>
+
+/* pi/2 split in three: P1 and P2 carry 30 significant bits each. */
+static const double PIO2_1 = 0x1.921fb54000000p+0;
+static const double PIO2_2 = 0x1.10b4611800000p-30;
+static const double PIO2_3 = 0x1.313198a2e0370p-61;
+static const double TWO_OVER_PI = 0x1.45f306dc9c883p-1;
+/* ln 2 split: LN2_HI has 32 significant bits. */
+static const double LN2_HI = 0x1.62e42fee00000p-1;
+static const double LN2_LO = 0x1.a39ef35793c76p-33;
+static const double INV_LN2 = 0x1.71547652b82fep+0;
+/* Adding and subtracting 1.5*2^52 rounds to the nearest integer (ties to
+ * even) without a library call, and the compiler keeps it as written. */
+static const double ROUNDER = 0x1.8p52;
+
+static inline double round_nearest(double x) { return (x + ROUNDER) - ROUNDER; }
+
+/* sin r and cos r for |r| <= pi/4, Taylor to degree 17 / 18. */
+static inline double sin_poly(double r)
+{
+    double z = r * r;
+    double p = -1.0 / 355687428096000.0;          /* -1/17! */
+    p = p * z + 1.0 / 1307674368000.0;            /* 1/15! */
+    p = p * z - 1.0 / 6227020800.0;               /* 1/13! */
+    p = p * z + 1.0 / 39916800.0;                 /* 1/11! */
+    p = p * z - 1.0 / 362880.0;                   /* 1/9! */
+    p = p * z + 1.0 / 5040.0;                     /* 1/7! */
+    p = p * z - 1.0 / 120.0;
+    p = p * z + 1.0 / 6.0;
+    return r - r * z * p;
+}
+
+static inline double cos_poly(double r)
+{
+    double z = r * r;
+    double p = 1.0 / 6402373705728000.0;          /* 1/18! */
+    p = p * z - 1.0 / 20922789888000.0;           /* -1/16! */
+    p = p * z + 1.0 / 87178291200.0;              /* 1/14! */
+    p = p * z - 1.0 / 479001600.0;                /* -1/12! */
+    p = p * z + 1.0 / 3628800.0;                  /* 1/10! */
+    p = p * z - 1.0 / 40320.0;                    /* -1/8! */
+    p = p * z + 1.0 / 720.0;
+    p = p * z - 1.0 / 24.0;
+    p = p * z + 0.5;
+    return 1.0 - z * p;
+}
+
+static inline void sincos_one(double x, double *s, double *c)
+{
+    double n = round_nearest(x * TWO_OVER_PI);
+    double r = ((x - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
+    double sr = sin_poly(r), cr = cos_poly(r);
+    int q = (int)n & 3;
+    double sv = (q & 1) ? cr : sr;
+    double cv = (q & 1) ? sr : cr;
+    *s = (q & 2) ? -sv : sv;
+    *c = ((q + 1) & 2) ? -cv : cv;
+}
+
+void gs_sincos(double x, double *s, double *c) { sincos_one(x, s, c); }
+double gs_sin(double x) { double s, c; sincos_one(x, &s, &c); return s; }
+double gs_cos(double x) { double s, c; sincos_one(x, &s, &c); return c; }
+
+void gs_sincos_batch(int n, const double *x, double *s, double *c)
+{
+    for (int i = 0; i < n; i++) {
+        double si, ci;
+        sincos_one(x[i], &si, &ci);
+        if (s) s[i] = si;
+        if (c) c[i] = ci;
+    }
+}
+
+static inline double exp_one(double x)
+{
+    if (x < -708.0) return 0.0;
+    if (x > 709.0) return 1.0 / 0.0;
+    double n = round_nearest(x * INV_LN2);
+    double r = (x - n * LN2_HI) - n * LN2_LO;   /* |r| <= ln2/2 */
+    double p = 1.0 / 6227020800.0;              /* 1/13! */
+    p = p * r + 1.0 / 479001600.0;
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    /* multiply by 2^n in two halves so that n near -1022 stays normal */
+    int64_t ni = (int64_t)n;
+    int64_t n1 = ni / 2, n2 = ni - n1;
+    uint64_t b1 = (uint64_t)(n1 + 1023) << 52, b2 = (uint64_t)(n2 + 1023) << 52;
+    double f1, f2;
+    memcpy(&f1, &b1, sizeof f1);
+    memcpy(&f2, &b2, sizeof f2);
+    return p * f1 * f2;
+}
+
+double gs_exp(double x) { return exp_one(x); }
+
+void gs_exp_batch(int n, const double *x, double *out)
+{
+    for (int i = 0; i < n; i++) out[i] = exp_one(x[i]);
+}
+
+double gs_log(double x)
+{
+    uint64_t b;
+    memcpy(&b, &x, sizeof b);
+    int e = (int)((b >> 52) & 0x7ff);
+    if (e == 0) { /* subnormal: scale up first */
+        x *= 0x1p54;
+        memcpy(&b, &x, sizeof b);
+        e = (int)((b >> 52) & 0x7ff) - 54;
+    }
+    e -= 1023;
+    b = (b & 0x000fffffffffffffull) | 0x3ff0000000000000ull; /* m in [1,2) */
+    double m;
+    memcpy(&m, &b, sizeof m);
+    if (m > 1.4142135623730951) { m *= 0.5; e += 1; }
+    double s = (m - 1.0) / (m + 1.0);
+    double z = s * s;
+    double p = 1.0 / 23.0;
+    p = p * z + 1.0 / 21.0;
+    p = p * z + 1.0 / 19.0;
+    p = p * z + 1.0 / 17.0;
+    p = p * z + 1.0 / 15.0;
+    p = p * z + 1.0 / 13.0;
+    p = p * z + 1.0 / 11.0;
+    p = p * z + 1.0 / 9.0;
+    p = p * z + 1.0 / 7.0;
+    p = p * z + 1.0 / 5.0;
+    p = p * z + 1.0 / 3.0;
+    double lm = 2.0 * s + 2.0 * s * z * p;
+    return (double)e * LN2_HI + ((double)e * LN2_LO + lm);
+}
+
+double gs_pow(double x, double y) { return gs_exp(y * gs_log(x)); }
