@@ -1,0 +1,33 @@
+# Heading keeping with the PID controller, condition D of Li, Gu & Zhu
+# (2025), Table 5:
+#   Hs 1.25 m, peak frequency 0.84 rad/s, current 0.1 m/s toward 90 deg
+#   (across the waves).
+# Target heading 20 deg for 200 s. Reproduces the condition-D curves of
+# Figures 18-19 and row D of Table 7 (heading MAE of SF and SG, rudder MV).
+sim:
+  duration_s: 200
+  dt_s: 0.01
+  seed: 1
+  output_period_s: 0.1
+
+sea:
+  spectrum: jonswap
+  hs_m: 1.25
+  peak_frequency_rad_s: 0.84
+  gamma: 3.3
+  direction_deg: 0              # waves travel toward north
+  components: 128
+
+current:
+  speed_m_s: 0.1
+  direction_deg: 90
+  profile: power_law
+
+control:
+  heading_target_deg: 20
+
+render:
+  camera: follow
+  width: 1280
+  height: 720
+  fps: 30
