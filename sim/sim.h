@@ -36,7 +36,7 @@ typedef struct gs_sim_desc {
     uint64_t seed;              /* used as given (0 is a seed like any other) */
     double output_period_s;     /* 0 -> 0.1 (10 Hz); a multiple of dt_s */
     double initial_heading_rad; /* both bodies */
-    gs_vehicle vehicle;         /* zero fields -> gs_vehicle_paper() */
+    gs_vehicle vehicle;         /* all zero -> gs_vehicle_paper(); no polar -> NACA0012 */
     gs_sea_desc sea;
     gs_wave_loads_desc loads;
     gs_current_desc current;

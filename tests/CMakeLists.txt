@@ -19,7 +19,9 @@ function(gs_add_test name)
                        ENVIRONMENT "GLIDESIM=$<TARGET_FILE:glidesim>")
 endfunction()
 
-foreach(area sim scene app render plot imgcheck)
+# GLIDESIM_TEST_AREAS restricts the areas (handy while another area is mid-change).
+set(GLIDESIM_TEST_AREAS "sim;scene;app;render;plot;imgcheck" CACHE STRING "test areas to build")
+foreach(area ${GLIDESIM_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

@@ -1,0 +1,30 @@
+/* drift: second-order (drift) wave forces on the surface float. Built-in
+ * coefficients D_i(omega, beta) = F_mean / a^2 from the short-wave wall
+ * asymptote of the box (1/2 rho g per unit length of illuminated side,
+ * weighted by the squared direction cosine) times a reflection factor
+ * R^2 = (kB)^2 / (1 + (kB)^2) that vanishes in long waves (physics notes
+ * (c); a documented choice in docs/model.md). Mean drift is sum a_i^2 D_i;
+ * the slowly varying force uses Newman's approximation without its
+ * sum-frequency part: F = |sum a_i sqrt(D_i) e^{i phi_i}|^2 per sign class. */
+#ifndef GS_DRIFT_H
+#define GS_DRIFT_H
+
+#include "vehicle.h"
+#include "wave_field.h"
+
+typedef struct gs_drift {
+    int n;
+    double *c_x, *c_y;          /* 1/2 rho g R^2 B, 1/2 rho g R^2 L per component (N/m^2) */
+    double *dcos_x, *dcos_y;    /* scratch: direction cosines at the current heading */
+} gs_drift;
+
+int gs_drift_make(gs_drift *d, const gs_wave_field *wf, const gs_vehicle *v);
+void gs_drift_free(gs_drift *d);
+
+/* Surge and sway drift (body axes) at float heading psi. mean_only = 1 gives
+ * the constant mean drift; else the slowly varying Newman force. */
+void gs_drift_forces(gs_drift *d, const gs_wave_field *wf, double psi_rad,
+                     const double *cos_phi, const double *sin_phi, int mean_only,
+                     double *fx_n, double *fy_n);
+
+#endif

@@ -1,0 +1,166 @@
+/* model: the coupled float-umbilical-glider right-hand side; see model.h. */
+#include "model.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "body.h"
+#include "constants.h"
+#include "foil.h"
+#include "rudder.h"
+
+_Static_assert(sizeof(gs_body_state) == 8 * sizeof(double), "gs_body_state must be 8 doubles");
+
+int gs_model_make(gs_model *m, const gs_sim_desc *desc, const gs_wave_field *wf, gs_error *err)
+{
+    memset(m, 0, sizeof *m);
+    m->desc = desc;
+    m->wf = wf;
+    size_t n = (size_t)(wf->n > 0 ? wf->n : 1);
+    m->cos_phi = calloc(n, sizeof(double));
+    m->sin_phi = calloc(n, sizeof(double));
+    if (!m->cos_phi || !m->sin_phi || gs_drift_make(&m->drift, wf, &desc->vehicle)) {
+        gs_model_free(m);
+        return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+    }
+    int rc = desc->loads.rao
+                 ? gs_rao_table_make_wamit(&m->rao, wf, desc->loads.rao, err)
+                 : gs_rao_table_make_box(&m->rao, wf, &desc->vehicle, !desc->loads.diffraction_off, err);
+    if (rc || gs_umbilical_make(&m->umbilical, &desc->vehicle.umbilical, err)) {
+        gs_model_free(m);
+        return -1;
+    }
+    return 0;
+}
+
+void gs_model_free(gs_model *m)
+{
+    free(m->cos_phi);
+    free(m->sin_phi);
+    gs_rao_table_free(&m->rao);
+    gs_drift_free(&m->drift);
+    m->cos_phi = m->sin_phi = NULL;
+}
+
+/* Wave loads on the float (body axes), first and second order. */
+static void float_wave_loads(gs_model *m, double t, const gs_body_state *sf, double tau[4])
+{
+    const gs_sim_desc *d = m->desc;
+    if (m->wf->n == 0) return;
+    gs_wave_field_phases(m->wf, sf->north_m, sf->east_m, t, m->cos_phi, m->sin_phi);
+    if (!d->loads.first_order_off) {
+        double f[GS_MODES];
+        gs_rao_forces(&m->rao, m->wf, sf->heading_rad, m->cos_phi, m->sin_phi, f);
+        tau[0] += f[GS_MODE_SURGE];
+        tau[1] += f[GS_MODE_SWAY];
+        tau[2] += f[GS_MODE_HEAVE];
+        tau[3] += f[GS_MODE_YAW];
+    }
+    if (d->loads.drift != GS_DRIFT_OFF) {
+        double fx, fy;
+        gs_drift_forces(&m->drift, m->wf, sf->heading_rad, m->cos_phi, m->sin_phi,
+                        d->loads.drift == GS_DRIFT_MEAN, &fx, &fy);
+        tau[0] += fx;
+        tau[1] += fy;
+    }
+}
+
+static void add_ned_force(double psi, const double f_ned[3], double tau[4])
+{
+    double x, y;
+    gs_ned_to_body(psi, f_ned[0], f_ned[1], &x, &y);
+    tau[0] += x;
+    tau[1] += y;
+    tau[2] += f_ned[2];
+}
+
+static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_umbilical_forces *uf,
+                      gs_body_state *ds)
+{
+    const gs_float_params *p = &m->desc->vehicle.sf;
+    double tau[4] = {0};
+    float_wave_loads(m, t, sf, tau);
+    tau[2] -= GS_RHO_KG_M3 * GS_G_M_S2 * p->waterplane_area_m2 * (sf->down_m - m->sf_rest_down_m);
+    tau[2] -= p->heave_damping_n_s_m * sf->w_m_s;
+    add_ned_force(sf->heading_rad, uf->f_sf_ned, tau);
+    tau[3] += uf->n_sf_nm;
+    double cn, ce, uc, vc;
+    gs_current_velocity(&m->desc->current, 0.0, &cn, &ce);
+    gs_ned_to_body(sf->heading_rad, cn, ce, &uc, &vc);
+    gs_body_kinematics(sf, ds);
+    double acc[4];
+    gs_body_accelerations(&p->body, sf, uc, vc, tau, acc);
+    ds->u_m_s = acc[0];
+    ds->v_m_s = acc[1];
+    ds->w_m_s = acc[2];
+    ds->r_rad_s = acc[3];
+}
+
+static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_umbilical_forces *uf,
+                       gs_body_state *ds, gs_model_diag *diag)
+{
+    const gs_glider_params *p = &m->desc->vehicle.sg;
+    double tau[4] = {0, 0, p->wet_weight_n, 0};
+    add_ned_force(sg->heading_rad, uf->f_sg_ned, tau);
+    tau[3] += uf->n_sg_nm;
+    double cn, ce, uc, vc;
+    gs_current_velocity(&m->desc->current, sg->down_m, &cn, &ce);
+    gs_ned_to_body(sg->heading_rad, cn, ce, &uc, &vc);
+    double ur = sg->u_m_s - uc, wr = sg->w_m_s;
+    double uf_r = ur, wf_r = wr;                     /* flow seen by the foils */
+    if (m->desc->loads.foil_orbital_velocity && m->wf->n > 0) {
+        gs_wave_kinematics k;
+        gs_wave_field_kinematics(m->wf, sg->north_m, sg->east_m, sg->down_m, t, &k);
+        double ox, oy;
+        gs_ned_to_body(sg->heading_rad, k.vel_m_s[0], k.vel_m_s[1], &ox, &oy);
+        uf_r -= ox;
+        wf_r -= k.vel_m_s[2];
+    }
+    gs_foil_result fr;
+    gs_foil_forces(p, uf_r, wf_r, &fr);
+    tau[0] += fr.fx_n;
+    tau[2] += fr.fz_n;
+    gs_rudder_add_forces(p, ur, m->rudder_rad, tau);
+    gs_body_kinematics(sg, ds);
+    double acc[4];
+    gs_body_accelerations(&p->body, sg, uc, vc, tau, acc);
+    ds->u_m_s = acc[0];
+    ds->v_m_s = acc[1];
+    ds->w_m_s = acc[2];
+    ds->r_rad_s = acc[3];
+    if (diag) {
+        diag->foil_pitch_rad = fr.pitch_rad;
+        diag->foil_aoa_rad = fr.aoa_rad;
+        diag->foil_thrust_n = fr.fx_n;
+    }
+}
+
+void gs_model_rhs(gs_model *m, double t, const double *y, double *dydt, gs_model_diag *diag)
+{
+    gs_body_state sf, sg, dsf, dsg;
+    memcpy(&sf, y, sizeof sf);
+    memcpy(&sg, y + 8, sizeof sg);
+    gs_umbilical_forces uf;
+    gs_umbilical_eval(&m->umbilical, &sf, &sg, &uf);
+    float_rhs(m, t, &sf, &uf, &dsf);
+    glider_rhs(m, t, &sg, &uf, &dsg, diag);
+    memcpy(dydt, &dsf, sizeof dsf);
+    memcpy(dydt + 8, &dsg, sizeof dsg);
+    if (diag) diag->tension_n = uf.tension_n;
+}
+
+void gs_model_initial_state(const gs_model *m, double heading, double *y)
+{
+    const gs_vehicle *v = &m->desc->vehicle;
+    double hang = v->sg.wet_weight_n + v->umbilical.wet_weight_n_m * v->umbilical.length_m;
+    /* the float sinks by the glider's hanging weight over rho g A_wp */
+    double sf_down = m->sf_rest_down_m + hang / (GS_RHO_KG_M3 * GS_G_M_S2 * v->sf.waterplane_area_m2);
+    double stretch = hang / v->umbilical.stiffness_n_m;
+    gs_body_state sf = {0}, sg = {0};
+    sf.down_m = sf_down;
+    sf.heading_rad = heading;
+    sg.down_m = sf_down + v->umbilical.length_m + stretch;
+    sg.heading_rad = heading;
+    memcpy(y, &sf, sizeof sf);
+    memcpy(y + 8, &sg, sizeof sg);
+}

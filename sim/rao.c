@@ -1,0 +1,281 @@
+/* rao: building and evaluating the first-order force tables; see rao.h.
+ * Re/Im are interpolated linearly in heading (and, for WAMIT data, in
+ * frequency), never Mod/Pha, which avoids phase unwrapping (as MSS does). */
+#include "rao.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "constants.h"
+#include "detmath.h"
+
+#define N_HEAD 180   /* 2 deg steps */
+
+static double sinc(double u) { return fabs(u) < 1e-8 ? 1.0 - u * u / 6.0 : gs_sin(u) / u; }
+
+/* J(a, c) = int_{-c}^{c} x sin(a x) dx / 2 ... = sin(ac)/a^2 - c cos(ac)/a, -> a c^3/3. */
+static double jfun(double a, double c)
+{
+    if (fabs(a * c) < 1e-4) return a * c * c * c / 3.0;
+    double s, co;
+    gs_sincos(a * c, &s, &co);
+    return s / (a * a) - c * co / a;
+}
+
+void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction,
+                double re[GS_MODES], double im[GS_MODES])
+{
+    const double rho = GS_RHO_KG_M3, g = GS_G_M_S2;
+    double L = v->sf.body.length_m, B = v->sf.body.beam_m;
+    double T = gs_vehicle_sf_static_draft_m(v);
+    double awp = v->sf.waterplane_area_m2;
+    double k = omega * omega / g;
+    double sb, cb;
+    gs_sincos(beta, &sb, &cb);
+    double kx = k * cb, ky = k * sb;
+    double ekt = gs_exp(-k * T);
+    double h = k * T < 1e-8 ? T : (1.0 - ekt) / k;
+    double sx = sinc(0.5 * kx * L), sy = sinc(0.5 * ky * B);
+    double vol = awp * T;
+    double f1 = 2.0 * rho * g * B * h * sy * gs_sin(0.5 * kx * L);
+    double f2 = 2.0 * rho * g * L * h * sx * gs_sin(0.5 * ky * B);
+    /* heave on the real waterplane (A_wp / LB of the box), z up, in phase with eta */
+    double f3 = rho * g * awp * ekt * sx * sy;
+    double n6 = 4.0 * rho * g * h * (gs_sin(0.5 * ky * B) * jfun(kx, 0.5 * L) -
+                                     gs_sin(0.5 * kx * L) * jfun(ky, 0.5 * B));
+    if (diffraction) {
+        /* G.I. Taylor long-wave scattering: added mass x fluid acceleration */
+        f1 *= 1.0 + v->sf.body.added_mass_surge_kg / (rho * vol);
+        f2 *= 1.0 + v->sf.body.added_mass_sway_kg / (rho * vol);
+        f3 -= v->sf.body.added_mass_heave_kg * omega * omega * gs_exp(-0.5 * k * T) * sx * sy;
+    }
+    /* surge/sway lead the elevation by 90 deg: a cos(phi + 90) = Re{i a e^{i phi}} */
+    re[GS_MODE_SURGE] = 0.0;
+    im[GS_MODE_SURGE] = f1;
+    re[GS_MODE_SWAY] = 0.0;
+    im[GS_MODE_SWAY] = f2;
+    re[GS_MODE_HEAVE] = -f3;   /* z down */
+    im[GS_MODE_HEAVE] = 0.0;
+    re[GS_MODE_YAW] = n6;
+    im[GS_MODE_YAW] = 0.0;
+}
+
+static int table_alloc(gs_rao_table *t, int n_comp, gs_error *err)
+{
+    memset(t, 0, sizeof *t);
+    t->n_comp = n_comp;
+    t->n_head = N_HEAD;
+    t->d_head_rad = 2.0 * GS_PI / N_HEAD;
+    size_t sz = (size_t)N_HEAD * GS_MODES * (size_t)(n_comp > 0 ? n_comp : 1);
+    t->re = calloc(sz, sizeof(double));
+    t->im = calloc(sz, sizeof(double));
+    if (!t->re || !t->im) {
+        gs_rao_table_free(t);
+        return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for the RAO table");
+    }
+    return 0;
+}
+
+static size_t idx(const gs_rao_table *t, int head, int mode, int comp)
+{
+    return ((size_t)head * GS_MODES + (size_t)mode) * (size_t)t->n_comp + (size_t)comp;
+}
+
+int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_vehicle *v,
+                          int diffraction, gs_error *err)
+{
+    if (table_alloc(t, wf->n, err)) return -1;
+    for (int h = 0; h < t->n_head; h++)
+        for (int i = 0; i < wf->n; i++) {
+            double re[GS_MODES], im[GS_MODES];
+            gs_rao_box(wf->omega_rad_s[i], h * t->d_head_rad, v, diffraction, re, im);
+            for (int m = 0; m < GS_MODES; m++) {
+                t->re[idx(t, h, m, i)] = re[m];
+                t->im[idx(t, h, m, i)] = im[m];
+            }
+        }
+    return 0;
+}
+
+void gs_rao_table_free(gs_rao_table *t)
+{
+    free(t->re);
+    free(t->im);
+    memset(t, 0, sizeof *t);
+}
+
+void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi,
+                   const double *cph, const double *sph, double f[GS_MODES])
+{
+    double acc[GS_MODES][4];
+    memset(acc, 0, sizeof acc);
+    for (int i = 0; i < wf->n; i++) {
+        double beta = wf->dir_rad[i] - psi;
+        double u = beta / t->d_head_rad;
+        u -= t->n_head * floor(u / t->n_head);      /* [0, n_head) */
+        int h0 = (int)u;
+        if (h0 >= t->n_head) h0 = 0;
+        int h1 = h0 + 1 == t->n_head ? 0 : h0 + 1;
+        double w1 = u - h0, w0 = 1.0 - w1;
+        double ac = wf->amp_m[i] * cph[i], as = wf->amp_m[i] * sph[i];
+        for (int m = 0; m < GS_MODES; m++) {
+            double re = w0 * t->re[idx(t, h0, m, i)] + w1 * t->re[idx(t, h1, m, i)];
+            double im = w0 * t->im[idx(t, h0, m, i)] + w1 * t->im[idx(t, h1, m, i)];
+            acc[m][i & 3] += re * ac - im * as;   /* Re{(re + i im)(cos + i sin)} */
+        }
+    }
+    for (int m = 0; m < GS_MODES; m++) f[m] = (acc[m][0] + acc[m][1]) + (acc[m][2] + acc[m][3]);
+}
+
+/* ---- WAMIT .3 data onto the component frequencies ---- */
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Sorted unique values of v[0..n) into out; returns the count. */
+static int unique_sorted(const double *v, int n, double *out)
+{
+    memcpy(out, v, (size_t)n * sizeof *out);
+    qsort(out, (size_t)n, sizeof *out, cmp_double);
+    int m = 0;
+    for (int i = 0; i < n; i++)
+        if (m == 0 || out[i] - out[m - 1] > 1e-9) out[m++] = out[i];
+    return m;
+}
+
+static int find_index(const double *v, int n, double x)
+{
+    for (int i = 0; i < n; i++)
+        if (fabs(v[i] - x) <= 1e-9) return i;
+    return -1;
+}
+
+/* Bracket x in the sorted grid g[0..n): lower index and weight of the upper.
+ * Outside the grid the end value is held (documented in docs/model.md). */
+static void bracket(const double *g, int n, double x, int *i0, double *w)
+{
+    if (n == 1 || x <= g[0]) { *i0 = 0; *w = 0.0; return; }
+    if (x >= g[n - 1]) { *i0 = n - 2; *w = 1.0; return; }
+    int i = 0;
+    while (i + 1 < n - 1 && g[i + 1] <= x) i++;
+    *i0 = i;
+    *w = (x - g[i]) / (g[i + 1] - g[i]);
+}
+
+typedef struct wamit_grid {
+    int nw, nb;
+    double *omega;     /* ascending */
+    double *head;      /* ascending, deg, in [0, 360) */
+    double *re, *im;   /* [mode 0..3][iw][ib] in glidesim axes, dimensional */
+    unsigned char *have;
+} wamit_grid;
+
+static const int WAMIT_MODE[GS_MODES] = {1, 2, 3, 6};
+/* WAMIT z up / y port -> z down / y starboard */
+static const double MODE_SIGN[GS_MODES] = {1.0, -1.0, -1.0, -1.0};
+
+static int grid_fill(wamit_grid *g, const gs_rao_data *d, gs_error *err)
+{
+    const double rho_g = GS_RHO_KG_M3 * GS_G_M_S2;
+    for (int r = 0; r < d->n; r++) {
+        int m = -1;
+        for (int k = 0; k < GS_MODES; k++)
+            if (d->mode[r] == WAMIT_MODE[k]) m = k;
+        if (m < 0 || d->period_s[r] <= 0.0) continue;
+        int iw = find_index(g->omega, g->nw, 2.0 * GS_PI / d->period_s[r]);
+        double hb = fmod(fmod(d->heading_deg[r], 360.0) + 360.0, 360.0);
+        int ib = find_index(g->head, g->nb, hb);
+        double scale = rho_g * pow(d->ulen_m, m == GS_MODE_YAW ? 3.0 : 2.0) * MODE_SIGN[m];
+        size_t k = ((size_t)m * (size_t)g->nw + (size_t)iw) * (size_t)g->nb + (size_t)ib;
+        g->re[k] = scale * d->re[r];
+        g->im[k] = scale * d->im[r];
+        g->have[k] = 1;
+    }
+    size_t total = (size_t)GS_MODES * (size_t)g->nw * (size_t)g->nb;
+    for (size_t k = 0; k < total; k++)
+        if (!g->have[k]) {
+            int m = (int)(k / ((size_t)g->nw * (size_t)g->nb));
+            return gs_error_set(err, GS_ERR_INPUT, d->path, 0, "sea.rao_file",
+                                "incomplete grid: mode %d lacks some period/heading pairs "
+                                "(need modes 1, 2, 3, 6 at every period and heading)", WAMIT_MODE[m]);
+        }
+    return 0;
+}
+
+/* WAMIT value at (omega, WAMIT heading in deg), bilinear; headings only on
+ * 0..180 are mirrored by port-starboard symmetry. */
+static void grid_eval(const wamit_grid *g, int m, double omega, double hw, double *re, double *im)
+{
+    double sign = 1.0;
+    hw = fmod(fmod(hw, 360.0) + 360.0, 360.0);
+    if (g->head[g->nb - 1] <= 180.0 + 1e-9 && hw > 180.0) {
+        hw = 360.0 - hw;
+        if (m == GS_MODE_SWAY || m == GS_MODE_YAW) sign = -1.0;
+    }
+    int iw, ib;
+    double ww, wb;
+    bracket(g->omega, g->nw, omega, &iw, &ww);
+    bracket(g->head, g->nb, hw, &ib, &wb);
+    int iw1 = g->nw > 1 ? iw + 1 : iw, ib1 = g->nb > 1 ? ib + 1 : ib;
+    const double *R = g->re + (size_t)m * g->nw * g->nb, *I = g->im + (size_t)m * g->nw * g->nb;
+#define AT(A, a, b) A[(size_t)(a) * g->nb + (size_t)(b)]
+    *re = sign * ((1 - ww) * ((1 - wb) * AT(R, iw, ib) + wb * AT(R, iw, ib1)) +
+                  ww * ((1 - wb) * AT(R, iw1, ib) + wb * AT(R, iw1, ib1)));
+    *im = sign * ((1 - ww) * ((1 - wb) * AT(I, iw, ib) + wb * AT(I, iw, ib1)) +
+                  ww * ((1 - wb) * AT(I, iw1, ib) + wb * AT(I, iw1, ib1)));
+#undef AT
+}
+
+int gs_rao_table_make_wamit(gs_rao_table *t, const gs_wave_field *wf, const gs_rao_data *d,
+                            gs_error *err)
+{
+    wamit_grid g = {0};
+    double *tmp = malloc((size_t)(d->n > 0 ? d->n : 1) * sizeof *tmp);
+    g.omega = malloc((size_t)(d->n > 0 ? d->n : 1) * sizeof *g.omega);
+    g.head = malloc((size_t)(d->n > 0 ? d->n : 1) * sizeof *g.head);
+    int rc = -1;
+    if (!tmp || !g.omega || !g.head) {
+        gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+        goto done;
+    }
+    int n = 0;
+    for (int r = 0; r < d->n; r++)
+        if (d->period_s[r] > 0.0) tmp[n++] = 2.0 * GS_PI / d->period_s[r];
+    g.nw = unique_sorted(tmp, n, g.omega);
+    for (int r = 0; r < d->n; r++) tmp[r] = fmod(fmod(d->heading_deg[r], 360.0) + 360.0, 360.0);
+    g.nb = unique_sorted(tmp, d->n, g.head);
+    if (g.nw < 1 || g.nb < 1) {
+        gs_error_set(err, GS_ERR_INPUT, d->path, 0, "sea.rao_file", "no usable records (positive periods)");
+        goto done;
+    }
+    size_t total = (size_t)GS_MODES * (size_t)g.nw * (size_t)g.nb;
+    g.re = calloc(total, sizeof(double));
+    g.im = calloc(total, sizeof(double));
+    g.have = calloc(total, 1);
+    if (!g.re || !g.im || !g.have) {
+        gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+        goto done;
+    }
+    if (grid_fill(&g, d, err)) goto done;
+    if (table_alloc(t, wf->n, err)) goto done;
+    for (int h = 0; h < t->n_head; h++)
+        for (int i = 0; i < wf->n; i++)
+            for (int m = 0; m < GS_MODES; m++) {
+                /* glidesim heading (clockwise) -> WAMIT heading (counter-clockwise) */
+                double hw = -h * t->d_head_rad / GS_DEG;
+                grid_eval(&g, m, wf->omega_rad_s[i], hw, &t->re[idx(t, h, m, i)], &t->im[idx(t, h, m, i)]);
+            }
+    rc = 0;
+done:
+    free(tmp);
+    free(g.omega);
+    free(g.head);
+    free(g.re);
+    free(g.im);
+    free(g.have);
+    return rc;
+}
