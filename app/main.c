@@ -7,6 +7,9 @@
 
 static const gs_command COMMANDS[] = {
     {"run", "simulate a scene and write timeseries.csv and summary.json", gs_cmd_run},
+    {"plot", "draw a journal-style figure (PNG/SVG/PDF) from run folders", gs_cmd_plot},
+    {"hash", "exact (decoded pixels) and perceptual hashes of PNG images", gs_cmd_hash},
+    {"compare", "compare two PNG frames pixel by pixel; write a diff image", gs_cmd_compare},
 };
 static const int N_COMMANDS = (int)(sizeof COMMANDS / sizeof COMMANDS[0]);
 
