@@ -1,0 +1,25 @@
+/* hud: the text and colour bar drawn on every frame (time, sea state, SG
+ * speed, headings, rudder, umbilical tension; viridis bar for the cable
+ * colours), with DejaVu Sans through pango + cairo. */
+#ifndef GS_HUD_H
+#define GS_HUD_H
+
+#include <stdint.h>
+
+#include "../sim/record.h"
+
+typedef struct gs_hud_desc {
+    int width, height;          /* of the frame */
+    const char *title;          /* first line; NULL -> none */
+    const char *camera_name;
+    double hs_m, tp_s;
+    double tension_max_n;
+} gs_hud_desc;
+
+typedef struct gs_hud gs_hud;
+
+gs_hud *gs_hud_make(const gs_hud_desc *desc);
+void gs_hud_free(gs_hud *h);
+void gs_hud_draw(gs_hud *h, uint8_t *rgba, const gs_sample *s);
+
+#endif

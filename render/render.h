@@ -1,0 +1,64 @@
+/* render: one frame of the simulated scene to an RGBA buffer. A renderer
+ * owns the GL context, the sea mesh, the vehicle meshes and the HUD; it reads
+ * the wave field and a state sample and never changes either. Frames are
+ * deterministic: the same field, samples (in the same order) and desc give
+ * the same bytes, whatever the thread counts.
+ *
+ *   gs_render_desc d = {.width = 1280, .height = 720, .camera.kind = GS_CAMERA_SIDE};
+ *   gs_renderer *r = gs_renderer_make(&d, &err);
+ *   gs_renderer_frame(r, wave_field, &sample, rgba, &err);   // w*h*4 bytes, top row first
+ */
+#ifndef GS_RENDER_H
+#define GS_RENDER_H
+
+#include <stdint.h>
+
+#include "../sim/error.h"
+#include "../sim/record.h"
+#include "../sim/vehicle.h"
+#include "../sim/wave_field.h"
+#include "camera.h"
+#include "gl_context.h"
+#include "sea_mesh.h"
+
+/* Composition hook (issue 4: figure insets): called with the finished frame
+ * (HUD included) before it is returned; draw into rgba (top row first). */
+typedef void (*gs_frame_overlay_fn)(void *user, uint8_t *rgba, int width, int height,
+                                    const gs_sample *s);
+
+typedef struct gs_render_desc {
+    int width, height;          /* even, >= 16; required */
+    gs_gl_backend backend;
+    gs_camera_desc camera;
+    gs_sea_mesh_desc sea;
+    int msaa;                   /* samples: 0 -> min(4, GL_MAX_SAMPLES); 1 = none */
+    double tension_max_n;       /* top of the colour bar; 0 -> 1000 */
+    double sun_elevation_deg;   /* 0 -> 40 */
+    double sun_azimuth_deg;     /* compass bearing of the sun; 0 -> 140 (south-east) */
+    int hud;                    /* -1 none, 0/1 drawn */
+    const gs_vehicle *vehicle;  /* umbilical length for the slack shape; NULL -> paper */
+    double hs_m, tp_s;          /* sea state for the HUD text (0 = calm) */
+    const char *title;          /* HUD title line, e.g. the scene name; NULL -> none */
+    gs_frame_overlay_fn overlay;
+    void *overlay_user;
+} gs_render_desc;
+
+typedef struct gs_renderer gs_renderer;
+
+gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err);
+void gs_renderer_free(gs_renderer *r);
+/* Renders the state s (at time s->t_s) on the sea wf into rgba. */
+int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s,
+                      uint8_t *rgba, gs_error *err);
+/* The camera as placed for the last frame (for projecting points). */
+const gs_camera *gs_renderer_camera(const gs_renderer *r);
+/* Forget camera smoothing and the trail (start of a new sequence). */
+void gs_renderer_reset(gs_renderer *r);
+const char *gs_renderer_gl_renderer(const gs_renderer *r);
+const char *gs_renderer_gl_version(const gs_renderer *r);
+int gs_renderer_samples(const gs_renderer *r);
+
+/* Viridis colour map (van der Walt & Smith), t in [0, 1] -> RGB in [0, 1]. */
+void gs_viridis(double t, double rgb[3]);
+
+#endif

@@ -1,0 +1,339 @@
+/* renderer: one frame = pose the bodies from the sample, evaluate the sea
+ * around the float, draw into a multisampled FBO, resolve, read back, add the
+ * HUD and any overlay. */
+#include <cglm/cglm.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../sim/constants.h"
+#include "gl_util.h"
+#include "hud.h"
+#include "render.h"
+#include "scene_draw.h"
+
+#define GS_TRAIL_MAX 20000
+
+struct gs_renderer {
+    gs_render_desc desc;
+    gs_gl_context *ctx;
+    gs_sea_mesh sea;
+    gs_scene_gl gl;
+    gs_camera cam;
+    gs_hud *hud;
+    gs_vehicle vehicle;
+    int samples;
+    GLuint fbo_ms, rb_color_ms, rb_depth_ms, fbo_resolve, rb_resolve;
+    uint8_t *readback;
+    double trail_ned[GS_TRAIL_MAX][2];
+    int trail_n;
+    float *trail_gl;
+};
+
+static int make_fbos(gs_renderer *r, gs_error *err)
+{
+    int w = r->desc.width, h = r->desc.height;
+    GLint max_samples = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    int want = r->desc.msaa > 0 ? r->desc.msaa : 4;
+    r->samples = want < max_samples ? want : max_samples;
+    if (r->samples < 1)
+        r->samples = 1;
+    glGenFramebuffers(1, &r->fbo_ms);
+    glGenRenderbuffers(1, &r->rb_color_ms);
+    glGenRenderbuffers(1, &r->rb_depth_ms);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color_ms);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples > 1 ? r->samples : 0, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_ms);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_ms);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples > 1 ? r->samples : 0,
+                                     GL_DEPTH24_STENCIL8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth_ms);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "render", "multisampled framebuffer incomplete (%d samples)",
+                            r->samples);
+    glGenFramebuffers(1, &r->fbo_resolve);
+    glGenRenderbuffers(1, &r->rb_resolve);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_resolve);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_resolve);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_resolve);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "render", "resolve framebuffer incomplete");
+    return 0;
+}
+
+gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
+{
+    if (desc->width < 16 || desc->height < 16 || desc->width % 2 || desc->height % 2 ||
+        desc->width > 8192 || desc->height > 8192) {
+        gs_error_set(err, GS_ERR_INPUT, "", 0, "render.width",
+                     "frame size %d x %d: width and height must be even, 16 to 8192", desc->width,
+                     desc->height);
+        return NULL;
+    }
+    gs_renderer *r = calloc(1, sizeof *r);
+    if (!r) {
+        gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+        return NULL;
+    }
+    r->desc = *desc;
+    r->vehicle = desc->vehicle ? *desc->vehicle : gs_vehicle_paper();
+    if (r->desc.tension_max_n <= 0)
+        r->desc.tension_max_n = 1000.0;
+    double sun_el = (desc->sun_elevation_deg != 0 ? desc->sun_elevation_deg : 40.0) * GS_DEG;
+    double sun_az = (desc->sun_azimuth_deg != 0 ? desc->sun_azimuth_deg : 140.0) * GS_DEG;
+    r->readback = malloc((size_t)desc->width * (size_t)desc->height * 4);
+    r->trail_gl = malloc(sizeof(float) * 3 * GS_TRAIL_MAX);
+    if (!r->readback || !r->trail_gl || gs_sea_mesh_make(&r->sea, &desc->sea) != 0) {
+        gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+        goto fail;
+    }
+    gs_gl_context_desc cd = {.backend = desc->backend, .width = 16, .height = 16};
+    if (!(r->ctx = gs_gl_context_make(&cd, err)))
+        goto fail;
+    if (gs_scene_gl_make(&r->gl, &r->sea, sun_el, sun_az, err) != 0 || make_fbos(r, err) != 0)
+        goto fail;
+    gs_camera_init(&r->cam, &desc->camera, desc->width, desc->height);
+    if (desc->hud >= 0) {
+        gs_hud_desc hd = {.width = desc->width, .height = desc->height, .title = desc->title,
+                          .camera_name = gs_camera_kind_name(desc->camera.kind), .hs_m = desc->hs_m,
+                          .tp_s = desc->tp_s, .tension_max_n = r->desc.tension_max_n};
+        if (!(r->hud = gs_hud_make(&hd))) {
+            gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "HUD could not be created");
+            goto fail;
+        }
+    }
+    return r;
+fail:
+    gs_renderer_free(r);
+    return NULL;
+}
+
+void gs_renderer_free(gs_renderer *r)
+{
+    if (!r)
+        return;
+    if (r->ctx) {
+        gs_gl_context_make_current(r->ctx);
+        gs_scene_gl_free(&r->gl);
+        GLuint fb[2] = {r->fbo_ms, r->fbo_resolve}, rb[3] = {r->rb_color_ms, r->rb_depth_ms, r->rb_resolve};
+        glDeleteFramebuffers(2, fb);
+        glDeleteRenderbuffers(3, rb);
+        gs_gl_context_free(r->ctx);
+    }
+    gs_hud_free(r->hud);
+    gs_sea_mesh_free(&r->sea);
+    free(r->readback);
+    free(r->trail_gl);
+    free(r);
+}
+
+const gs_camera *gs_renderer_camera(const gs_renderer *r) { return &r->cam; }
+const char *gs_renderer_gl_renderer(const gs_renderer *r) { return gs_gl_context_renderer(r->ctx); }
+const char *gs_renderer_gl_version(const gs_renderer *r) { return gs_gl_context_version(r->ctx); }
+int gs_renderer_samples(const gs_renderer *r) { return r->samples; }
+
+void gs_renderer_reset(gs_renderer *r)
+{
+    gs_camera_reset(&r->cam);
+    r->trail_n = 0;
+}
+
+/* Body-to-camera-relative matrix: body x -> fwd, z (down) -> -up, y = z x x. */
+static void body_matrix(const double pos_gl[3], const double eye[3], const double fwd[3],
+                        const double up[3], mat4 out)
+{
+    double f[3], u[3], y[3];
+    memcpy(u, up, sizeof u);
+    double un = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (int i = 0; i < 3; i++) u[i] /= un;
+    double d = fwd[0] * u[0] + fwd[1] * u[1] + fwd[2] * u[2];
+    for (int i = 0; i < 3; i++) f[i] = fwd[i] - d * u[i];
+    double fn = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    for (int i = 0; i < 3; i++) f[i] /= fn;
+    /* y = (-u) x f */
+    y[0] = -(u[1] * f[2] - u[2] * f[1]);
+    y[1] = -(u[2] * f[0] - u[0] * f[2]);
+    y[2] = -(u[0] * f[1] - u[1] * f[0]);
+    glm_mat4_identity(out);
+    for (int i = 0; i < 3; i++) {
+        out[0][i] = (float)f[i];
+        out[1][i] = (float)y[i];
+        out[2][i] = (float)-u[i];
+        out[3][i] = (float)(pos_gl[i] - eye[i]);
+    }
+}
+
+static void heading_fwd(double heading, double fwd[3]) { gs_ned_to_gl(cos(heading), sin(heading), 0.0, fwd); }
+
+static void set_item(gs_draw_item *it, gs_model_id id, mat4 m, float r, float g, float b, float shin)
+{
+    it->model = id;
+    glm_mat4_copy(m, it->matrix);
+    it->color[0] = r, it->color[1] = g, it->color[2] = b;
+    it->shininess = shin;
+}
+
+/* The float's visual tilt: the plane through the sea surface at bow, stern
+ * and both rails (the 4-DOF model has no pitch or roll; this only shows how
+ * the hull sits on the waves). */
+static void float_up(const gs_wave_field *wf, const gs_sample *s, double up[3])
+{
+    double c = cos(s->sf.heading_rad), sn = sin(s->sf.heading_rad), n = s->sf.north_m, e = s->sf.east_m;
+    double lx = 0.9, ly = 0.25, t = s->t_s;
+    double bow = gs_wave_field_elevation(wf, n + lx * c, e + lx * sn, t);
+    double stern = gs_wave_field_elevation(wf, n - lx * c, e - lx * sn, t);
+    double stbd = gs_wave_field_elevation(wf, n - ly * sn, e + ly * c, t);
+    double port = gs_wave_field_elevation(wf, n + ly * sn, e - ly * c, t);
+    double sx = (bow - stern) / (2 * lx), sy = (stbd - port) / (2 * ly); /* rise per m along x, y */
+    /* up normal in body (x fwd, y stbd, z up) is (-sx, -sy, 1); rotate to NED then GL */
+    double bn = -sx * c - (-sy) * sn, be = -sx * sn + (-sy) * c;
+    double g[3];
+    gs_ned_to_gl(bn, be, -1.0, g);
+    memcpy(up, g, sizeof g);
+}
+
+static int pose_bodies(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, gs_draw_item *items,
+                       double sf_attach[3], double sg_attach[3])
+{
+    const double *eye = r->cam.eye_gl;
+    double pos[3], fwd[3], up[3], flat_up[3] = {0, 1, 0};
+    mat4 m, part;
+    int n = 0;
+    gs_ned_to_gl(s->sf.north_m, s->sf.east_m, s->sf.down_m, pos);
+    heading_fwd(s->sf.heading_rad, fwd);
+    float_up(wf, s, up);
+    body_matrix(pos, eye, fwd, up, m);
+    set_item(&items[n++], GS_MODEL_FLOAT_HULL, m, 0.93f, 0.62f, 0.12f, 60.0f);
+    set_item(&items[n++], GS_MODEL_FLOAT_DECK, m, 0.10f, 0.13f, 0.20f, 120.0f);
+    for (int i = 0; i < 3; i++) sf_attach[i] = pos[i];
+
+    gs_ned_to_gl(s->sg.north_m, s->sg.east_m, s->sg.down_m, pos);
+    heading_fwd(s->sg.heading_rad, fwd);
+    body_matrix(pos, eye, fwd, flat_up, m);
+    set_item(&items[n++], GS_MODEL_GLIDER_FRAME, m, 0.80f, 0.82f, 0.84f, 50.0f);
+    /* six pairs of foils along the frame, at the simulated pitch */
+    for (int k = 0; k < 6; k++) {
+        for (int side = -1; side <= 1; side += 2) {
+            glm_mat4_copy(m, part);
+            glm_translate(part, (vec3){0.75f - 0.30f * k, 0.2f * side, 0.0f});
+            glm_rotate_y(part, (float)s->foil_pitch_rad, part);
+            if (side < 0)
+                glm_scale(part, (vec3){1.0f, -1.0f, 1.0f});
+            set_item(&items[n++], GS_MODEL_GLIDER_FOIL, part, 0.95f, 0.78f, 0.10f, 40.0f);
+        }
+    }
+    glm_mat4_copy(m, part);
+    glm_translate(part, (vec3){-0.97f, 0.0f, 0.06f});
+    glm_rotate_z(part, (float)s->rudder_rad, part);
+    set_item(&items[n++], GS_MODEL_GLIDER_RUDDER, part, 0.85f, 0.20f, 0.15f, 40.0f);
+    /* umbilical clamp on the tow strut (see glider_frame.obj) */
+    double cl[3] = {0.25, 0.0, -0.33}, c = cos(s->sg.heading_rad), sn = sin(s->sg.heading_rad);
+    gs_ned_to_gl(s->sg.north_m + cl[0] * c, s->sg.east_m + cl[0] * sn, s->sg.down_m + cl[2], sg_attach);
+    return n;
+}
+
+/* Taut: a straight line. Slack: a parabolic bow of the cable's own length in
+ * the vertical plane of the chord (sag from l = d + 8 s^2 / (3 d)). */
+static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[3], const double b[3],
+                       gs_tube *t)
+{
+    const double *eye = r->cam.eye_gl;
+    double ch[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    double d = sqrt(ch[0] * ch[0] + ch[1] * ch[1] + ch[2] * ch[2]);
+    double len = r->vehicle.umbilical.length_m;
+    double sag = 0.0, dir[3] = {0, 0, 0};
+    int slack = s->tension_n <= 0.0;
+    if (slack && d > 1e-6 && len > d) {
+        sag = sqrt(3.0 * d * (len - d) / 8.0);
+        if (sag > 0.5 * len)
+            sag = 0.5 * len;
+        /* bow sideways along the glider's heading, perpendicular to the chord */
+        double f[3];
+        heading_fwd(s->sg.heading_rad, f);
+        double p = (f[0] * ch[0] + f[1] * ch[1] + f[2] * ch[2]) / (d * d);
+        for (int i = 0; i < 3; i++) dir[i] = -(f[i] - p * ch[i]);
+        double dn = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+        if (dn > 1e-9)
+            for (int i = 0; i < 3; i++) dir[i] /= dn;
+        else
+            sag = 0.0;
+    }
+    for (int k = 0; k <= GS_TUBE_SEGMENTS; k++) {
+        double u = (double)k / GS_TUBE_SEGMENTS, bow = 4.0 * sag * u * (1.0 - u);
+        for (int i = 0; i < 3; i++) t->centre[k][i] = (float)(a[i] + u * ch[i] + bow * dir[i] - eye[i]);
+    }
+    /* drawn at 8 cm so a 2 cm cable stays visible at report sizes */
+    t->radius_m = 0.04f;
+    if (slack) {
+        t->color[0] = 0.95f, t->color[1] = 0.95f, t->color[2] = 0.95f;
+        t->color2[0] = 1.0f, t->color2[1] = 0.55f, t->color2[2] = 0.1f;
+        t->dash_m = 0.35f;
+    } else {
+        double rgb[3];
+        gs_viridis(s->tension_n / r->desc.tension_max_n, rgb);
+        for (int i = 0; i < 3; i++) t->color[i] = t->color2[i] = (float)rgb[i];
+        t->dash_m = 0.0f;
+    }
+}
+
+static int update_trail(gs_renderer *r, const gs_sample *s)
+{
+    if (r->trail_n > 0 && s->t_s < 0)
+        r->trail_n = 0;
+    if (r->trail_n < GS_TRAIL_MAX) {
+        r->trail_ned[r->trail_n][0] = s->sf.north_m;
+        r->trail_ned[r->trail_n][1] = s->sf.east_m;
+        r->trail_n++;
+    }
+    const double *eye = r->cam.eye_gl;
+    for (int i = 0; i < r->trail_n; i++) {
+        double p[3];
+        gs_ned_to_gl(r->trail_ned[i][0], r->trail_ned[i][1], -0.05, p);
+        for (int c = 0; c < 3; c++) r->trail_gl[3 * i + c] = (float)(p[c] - eye[c]);
+    }
+    return r->trail_n;
+}
+
+int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, uint8_t *rgba,
+                      gs_error *err)
+{
+    int w = r->desc.width, h = r->desc.height;
+    if (gs_gl_context_make_current(r->ctx) != 0)
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cannot make the GL context current");
+    gs_camera_update(&r->cam, s);
+    if (gs_sea_mesh_update(&r->sea, wf, s->sf.north_m, s->sf.east_m, s->t_s) != 0)
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (sea mesh)");
+    gs_scene_gl_upload_sea(&r->gl, &r->sea, r->cam.eye_gl);
+    gs_draw_item items[32];
+    double sfa[3], sga[3];
+    int n = pose_bodies(r, wf, s, items, sfa, sga);
+    gs_tube tube;
+    build_tube(r, s, sfa, sga, &tube);
+    int trail = r->cam.desc.kind == GS_CAMERA_TOP ? update_trail(r, s) : 0;
+
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    glViewport(0, 0, w, h);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gs_scene_gl_draw(&r->gl, &r->cam, items, n, &tube, trail ? r->trail_gl : NULL, trail);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_resolve);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r->readback);
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR)
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "OpenGL error 0x%x while drawing", e);
+    /* GL rows are bottom-up; frames are top-down (PNG, video) */
+    size_t row = (size_t)w * 4;
+    for (int y = 0; y < h; y++) memcpy(rgba + (size_t)y * row, r->readback + (size_t)(h - 1 - y) * row, row);
+    if (r->hud)
+        gs_hud_draw(r->hud, rgba, s);
+    if (r->desc.overlay)
+        r->desc.overlay(r->desc.overlay_user, rgba, w, h, s);
+    return 0;
+}

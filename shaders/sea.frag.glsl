@@ -1,0 +1,51 @@
+// sea.frag: water that reads as water: Fresnel-weighted sky reflection and
+// sun glitter over a deep-water colour, partly transparent near the camera so
+// that the umbilical and the glider show through; from below, Snell's window.
+// Output is premultiplied alpha (blend ONE, ONE_MINUS_SRC_ALPHA).
+in vec3 v_rel;
+in vec3 v_normal;
+out vec4 frag;
+
+vec4 from_above(vec3 n, vec3 v, float dist)
+{
+    if (dot(n, v) < 0.02)
+        n = normalize(n + v * (0.02 - dot(n, v)));
+    float cosv = clamp(dot(n, v), 0.0, 1.0);
+    float fres = 0.02 + 0.98 * pow(1.0 - cosv, 5.0);
+    vec3 r = reflect(-v, n);
+    r.y = abs(r.y);
+    vec3 refl = sky_colour(r);
+    float sun = max(dot(n, u_sun_dir), 0.0);
+    vec3 body = WATER_SCATTER * (0.45 + 0.55 * sun) + vec3(0.0, 0.05, 0.04) * max(v_rel.y + u_cam_height, 0.0);
+    // clarity: how much of what is under the surface shows through
+    float clarity = 0.78 * exp(-dist / 90.0);
+    vec3 rgb = fres * refl + (1.0 - fres) * (1.0 - clarity) * body;
+    float a = 1.0 - (1.0 - fres) * clarity;
+    float t_air = air_transmittance(dist);
+    rgb = rgb * t_air + SKY_HAZE * (1.0 - t_air) * a;
+    return vec4(rgb, a);
+}
+
+vec4 from_below(vec3 n, vec3 v, float dist)
+{
+    vec3 nd = -n;                      // faces down, toward the camera
+    vec3 d = -v;                       // the ray, going up
+    vec3 t = refract(d, -nd, 1.0 / 1.333);
+    vec3 c;
+    if (dot(t, t) == 0.0) {
+        c = underwater_colour(reflect(d, nd)) * 0.9;   // total internal reflection
+    } else {
+        float e = pow(clamp(t.y, 0.0, 1.0), 0.5);
+        c = mix(WATER_SCATTER * 1.6, sky_colour(normalize(t)) * 0.95, e);
+    }
+    c = mix(underwater_colour(d), c, exp(-WATER_SIGMA * dist));
+    return vec4(c, 1.0);
+}
+
+void main()
+{
+    vec3 n = normalize(v_normal);
+    float dist = length(v_rel);
+    vec3 v = v_rel / max(dist, 1e-6) * -1.0;
+    frag = u_under == 1 ? from_below(n, v, dist) : from_above(n, v, dist);
+}

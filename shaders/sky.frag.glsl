@@ -1,0 +1,10 @@
+// sky.frag: background. Above water: sky gradient and sun, and below the
+// horizon the deep-water colour that shows through the sea surface. Under
+// water: the water colour, lighter toward the surface.
+in vec3 v_dir;
+out vec4 frag;
+void main()
+{
+    vec3 d = normalize(v_dir);
+    frag = vec4(u_under == 1 ? underwater_colour(d) : sky_colour(d), 1.0);
+}
