@@ -37,7 +37,9 @@ typedef struct gs_scene {
     char vehicle_file[512];       /* resolved path of the vehicle YAML */
     char rao_file[512];           /* "" -> built-in RAOs */
     char polar_file[512];         /* "" -> built-in NACA0012 polar */
-    gs_rao_data rao;              /* loaded when rao_file is set; sim.loads.rao points here */
+    gs_rao_data rao;              /* loaded when rao_file is set; sim.loads.rao points here
+                                   * (so a copied gs_scene still points at the original) */
+    int rao_loaded;
 } gs_scene;
 
 /* Loads path, applies the "--set key.path=value" overrides (value parsed as
@@ -46,6 +48,10 @@ typedef struct gs_scene {
 int gs_scene_load(gs_scene *sc, const char *path, const char *const *sets, int nsets,
                   gs_error *err);
 void gs_scene_free(gs_scene *sc);
+
+/* The documented defaults filled in (camera distance, elevation, azimuth and
+ * fov stay 0: each camera has its own; video_file stays "" = <name>.mp4). */
+gs_render_settings gs_render_settings_resolve(const gs_render_settings *r);
 
 /* The resolved scene as a JSON object (for summary.json), degrees at the edge
  * as in the YAML. */

@@ -1,0 +1,140 @@
+/* json_write: see json_write.h. */
+#include "json_write.h"
+
+#include <inttypes.h>
+#include <math.h>
+#include <string.h>
+
+void gs_json_init(gs_json *j, FILE *f, int indent)
+{
+    j->f = f;
+    j->indent = indent;
+    j->depth = 0;
+    j->count[0] = 0;
+    j->inline_from = GS_JSON_MAX_DEPTH + 1;
+    j->after_key = 0;
+}
+
+static void newline(gs_json *j, int depth)
+{
+    fputc('\n', j->f);
+    for (int i = 0; i < j->indent + 2 * depth; i++) fputc(' ', j->f);
+}
+
+/* Separator and indentation before a value or key at the current depth. */
+static void before_item(gs_json *j)
+{
+    if (j->after_key) {
+        j->after_key = 0;
+        return;
+    }
+    if (j->depth == 0) return;
+    if (j->count[j->depth]++) fputc(',', j->f);
+    if (j->depth >= j->inline_from) {
+        if (j->count[j->depth] > 1) fputc(' ', j->f);
+    } else {
+        newline(j, j->depth);
+    }
+}
+
+static void container_open(gs_json *j, char c, int inline_)
+{
+    before_item(j);
+    fputc(c, j->f);
+    if (j->depth + 1 < GS_JSON_MAX_DEPTH) j->depth++;
+    j->count[j->depth] = 0;
+    if (inline_ && j->inline_from > j->depth) j->inline_from = j->depth;
+}
+
+static void container_close(gs_json *j, char c)
+{
+    int had = j->count[j->depth];
+    int was_inline = j->depth >= j->inline_from;
+    if (j->inline_from == j->depth) j->inline_from = GS_JSON_MAX_DEPTH + 1;
+    j->depth--;
+    if (had && !was_inline) newline(j, j->depth);
+    fputc(c, j->f);
+    if (j->depth == 0) j->count[0] = 1;
+}
+
+static void write_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        switch (*p) {
+        case '"': fputs("\\\"", f); break;
+        case '\\': fputs("\\\\", f); break;
+        case '\n': fputs("\\n", f); break;
+        case '\r': fputs("\\r", f); break;
+        case '\t': fputs("\\t", f); break;
+        default:
+            if (*p < 0x20) fprintf(f, "\\u%04x", *p);
+            else fputc(*p, f);
+        }
+    }
+    fputc('"', f);
+}
+
+void gs_json_object_begin(gs_json *j) { container_open(j, '{', 0); }
+void gs_json_object_end(gs_json *j) { container_close(j, '}'); }
+void gs_json_array_begin(gs_json *j) { container_open(j, '[', 0); }
+void gs_json_array_begin_inline(gs_json *j) { container_open(j, '[', 1); }
+void gs_json_array_end(gs_json *j) { container_close(j, ']'); }
+
+void gs_json_key(gs_json *j, const char *key)
+{
+    before_item(j);
+    write_string(j->f, key);
+    fputs(": ", j->f);
+    j->after_key = 1;
+}
+
+void gs_json_number(gs_json *j, double v)
+{
+    before_item(j);
+    if (!isfinite(v)) {
+        fputs("null", j->f);
+        return;
+    }
+    /* 15 significant digits: 0.1 stays 0.1, and degrees converted back from
+     * radians print as the numbers the user wrote. */
+    char buf[40];
+    snprintf(buf, sizeof buf, "%.15g", v);
+    if (!strcmp(buf, "-0")) snprintf(buf, sizeof buf, "0");
+    fputs(buf, j->f);
+}
+
+void gs_json_int(gs_json *j, long long v)
+{
+    before_item(j);
+    fprintf(j->f, "%lld", v);
+}
+
+void gs_json_uint64(gs_json *j, uint64_t v)
+{
+    before_item(j);
+    fprintf(j->f, "%" PRIu64, v);
+}
+
+void gs_json_bool(gs_json *j, int v)
+{
+    before_item(j);
+    fputs(v ? "true" : "false", j->f);
+}
+
+void gs_json_null(gs_json *j)
+{
+    before_item(j);
+    fputs("null", j->f);
+}
+
+void gs_json_string(gs_json *j, const char *s)
+{
+    before_item(j);
+    write_string(j->f, s);
+}
+
+void gs_json_value_written(gs_json *j)
+{
+    j->after_key = 0;
+}

@@ -1,0 +1,342 @@
+/* scene: loading a scene file. The YAML becomes a tree, --set overrides are
+ * grafted onto it (so they are checked exactly like file values), then the
+ * key table below converts it into a gs_sim_desc and render settings, and
+ * the cross-key rules (one control mode, one of peak frequency / period ...)
+ * are checked. Nothing is written anywhere. */
+#include "scene.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../sim/constants.h"
+#include "keys.h"
+#include "scene_internal.h"
+#include "vehicle_file.h"
+#include "ytree.h"
+
+#define SOFF(field) offsetof(gs_scene, field)
+#define SSIZE(field) sizeof(((gs_scene *)0)->field)
+#define SECTION(name) {name, GS_KEY_SECTION, 0, 0, 0, 0, 0, 0, NULL}
+#define NUM(name, field, lo, hi, fl) {name, GS_KEY_NUMBER, SOFF(field), 0, 0, lo, hi, fl, NULL}
+#define DEG(name, field, lo, hi, fl) {name, GS_KEY_NUMBER, SOFF(field), 0, GS_DEG, lo, hi, fl, NULL}
+#define INT(name, field, lo, hi, fl) {name, GS_KEY_INT, SOFF(field), 0, 0, lo, hi, fl, NULL}
+#define STR(name, field) {name, GS_KEY_STRING, SOFF(field), SSIZE(field), 0, 0, 0, 0, NULL}
+#define CHOICE(name, field, list) {name, GS_KEY_CHOICE, SOFF(field), SSIZE(field), 0, 0, 0, 0, list}
+#define PATH(name, field) {name, GS_KEY_PATH, SOFF(field), SSIZE(field), 0, 0, 0, 0, NULL}
+#define ENUM(name, field, list) {name, GS_KEY_ENUM, SOFF(field), 0, 0, 0, 0, 0, list}
+#define OPEN_LO GS_KEY_MIN_OPEN
+
+/* Same order as gs_drift_mode. */
+static const char *const DRIFT_MODES[] = {"newman", "mean", "off", NULL};
+/* Same order as gs_current_profile. */
+static const char *const PROFILES[] = {"power_law", "uniform", NULL};
+static const char *const CAMERAS[] = {"follow", "side", "top", "underwater", NULL};
+static const char *const BACKENDS[] = {"osmesa", "egl", NULL};
+static const char *const LAYOUTS[] = {"plain", "figure", NULL};
+
+/* Every scene key (docs/scenes.md documents each one). Ranges are in file
+ * units and are the plausible span, not the sim's hard limits. */
+static const gs_key_spec SCENE_KEYS[] = {
+    SECTION("sim"),
+    NUM("sim.duration_s", sim.duration_s, 0, 1e6, OPEN_LO),
+    NUM("sim.dt_s", sim.dt_s, 0, 0.1, OPEN_LO),
+    {"sim.seed", GS_KEY_UINT64, SOFF(sim.seed), 0, 0, 0, 0, 0, NULL},
+    NUM("sim.output_period_s", sim.output_period_s, 0, 3600, OPEN_LO),
+    DEG("sim.initial_heading_deg", sim.initial_heading_rad, -360, 360, 0),
+
+    SECTION("sea"),
+    {"sea.spectrum", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},  /* checked in check_rules: jonswap */
+    NUM("sea.hs_m", sim.sea.hs_m, 0, 20, 0),
+    NUM("sea.peak_frequency_rad_s", sim.sea.peak_frequency_rad_s, 0, 20, OPEN_LO),
+    NUM("sea.peak_period_s", sim.sea.peak_period_s, 0, 100, OPEN_LO),
+    NUM("sea.gamma", sim.sea.gamma, 1, 7, 0),
+    DEG("sea.direction_deg", sim.sea.direction_rad, -360, 360, 0),
+    INT("sea.components", sim.sea.components, 1, 4096, 0),
+    NUM("sea.omega_max_rad_s", sim.sea.omega_max_rad_s, 0, 100, OPEN_LO),
+    NUM("sea.spreading_s", sim.sea.spreading_s, 0, 1000, 0),
+    {"sea.first_order", GS_KEY_BOOL_OFF, SOFF(sim.loads.first_order_off), 0, 0, 0, 0, 0, NULL},
+    ENUM("sea.second_order", sim.loads.drift, DRIFT_MODES),
+    {"sea.diffraction", GS_KEY_BOOL_OFF, SOFF(sim.loads.diffraction_off), 0, 0, 0, 0, 0, NULL},
+    PATH("sea.rao_file", rao_file),
+    {"sea.foil_orbital_velocity", GS_KEY_BOOL, SOFF(sim.loads.foil_orbital_velocity), 0, 0, 0, 0, 0, NULL},
+
+    SECTION("current"),
+    NUM("current.speed_m_s", sim.current.speed_m_s, 0, 5, 0),
+    DEG("current.direction_deg", sim.current.direction_rad, -360, 360, 0),
+    ENUM("current.profile", sim.current.profile, PROFILES),
+    NUM("current.water_depth_m", sim.current.water_depth_m, 0, 12000, OPEN_LO),
+    NUM("current.exponent", sim.current.exponent, 0, 1, OPEN_LO),
+
+    SECTION("vehicle"),
+    PATH("vehicle.file", vehicle_file),
+    {"vehicle.float", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},     /* vehicle_file.c */
+    {"vehicle.glider", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},
+    {"vehicle.umbilical", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},
+
+    SECTION("control"),
+    /* A constant rudder is a one-entry schedule; see check_rules. */
+    {"control.rudder_deg", GS_KEY_NUMBER, SOFF(sim.control.schedule[0].rudder_rad), 0, GS_DEG, -90, 90, GS_KEY_NO_JSON, NULL},
+    {"control.schedule", GS_KEY_SCHEDULE, SOFF(sim.control), 0, 0, 0, 0, 0, NULL},
+    DEG("control.heading_target_deg", sim.control.heading_target_rad, -360, 360, 0),
+    NUM("control.kp", sim.control.kp, 0, 1000, 0),
+    NUM("control.ki", sim.control.ki, 0, 1000, 0),
+    NUM("control.kd", sim.control.kd, 0, 1000, 0),
+    DEG("control.rudder_max_deg", sim.control.rudder_max_rad, 0, 90, OPEN_LO),
+    DEG("control.rudder_rate_max_deg_s", sim.control.rudder_rate_max_rad_s, 0, 1000, OPEN_LO),
+    NUM("control.sample_period_s", sim.control.sample_period_s, 0, 60, OPEN_LO),
+
+    SECTION("render"),
+    INT("render.width", render.width, 2, 16384, GS_KEY_EVEN),
+    INT("render.height", render.height, 2, 16384, GS_KEY_EVEN),
+    NUM("render.fps", render.fps, 0, 1000, OPEN_LO),
+    CHOICE("render.camera", render.camera, CAMERAS),
+    NUM("render.camera_distance_m", render.camera_distance_m, 0, 1e4, OPEN_LO),
+    NUM("render.camera_elevation_deg", render.camera_elevation_deg, -90, 90, 0),
+    NUM("render.camera_azimuth_deg", render.camera_azimuth_deg, -360, 360, 0),
+    NUM("render.camera_fov_deg", render.camera_fov_deg, 0, 170, OPEN_LO),
+    INT("render.png_every", render.png_every, 0, 1e6, 0),
+    {"render.video", GS_KEY_BOOL_TRI, SOFF(render.video), 0, 0, 0, 0, 0, NULL},
+    STR("render.video_file", render.video_file),
+    STR("render.codec", render.codec),
+    INT("render.crf", render.crf, 0, 51, 0),
+    STR("render.preset", render.preset),
+    CHOICE("render.backend", render.backend, BACKENDS),
+    CHOICE("render.layout", render.layout, LAYOUTS),
+    NUM("render.start_s", render.start_s, 0, 1e6, 0),
+    NUM("render.end_s", render.end_s, 0, 1e6, 0),
+};
+#define N_SCENE_KEYS ((int)(sizeof SCENE_KEYS / sizeof SCENE_KEYS[0]))
+
+gs_keys_desc gs_scene_keys(gs_scene *sc)
+{
+    gs_keys_desc d = {SCENE_KEYS, N_SCENE_KEYS, "", sc};
+    return d;
+}
+
+/* The node of path, or NULL; plus where to point an error about it. */
+static int error_at(const gs_ynode *root, const char *path, const char *scene_path, gs_error *err,
+                    const char *msg)
+{
+    const gs_ynode *n = gs_ytree_find(root, path);
+    if (n) return gs_key_error(err, n, path, "%s", msg);
+    return gs_error_set(err, GS_ERR_INPUT, scene_path, 0, path, "%s", msg);
+}
+
+/* Applies each "key.path=value" to the tree; values are YAML. */
+static int apply_sets(gs_ynode *root, const char *const *sets, int nsets, gs_error *err)
+{
+    for (int i = 0; i < nsets; i++) {
+        const char *eq = strchr(sets[i], '=');
+        if (!eq || eq == sets[i])
+            return gs_error_set(err, GS_ERR_INPUT, "--set", 0, NULL,
+                                "expected key.path=value, got '%s'", sets[i]);
+        char key[128];
+        size_t len = (size_t)(eq - sets[i]);
+        if (len >= sizeof key) return gs_error_set(err, GS_ERR_INPUT, "--set", 0, NULL, "key too long");
+        memcpy(key, sets[i], len);
+        key[len] = '\0';
+        gs_ynode *value = gs_ytree_parse(eq + 1, "--set", err);
+        if (!value) {
+            if (err) snprintf(err->key, sizeof err->key, "%s", key);
+            return -1;
+        }
+        if (gs_ytree_set(root, key, value, err)) return -1;
+    }
+    return 0;
+}
+
+/* The scene's name: file name without directory and .yaml / .yml. */
+static void scene_name(const char *path, char *out, size_t size)
+{
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    size_t len = strlen(base);
+    if (len > 5 && !strcmp(base + len - 5, ".yaml")) len -= 5;
+    else if (len > 4 && !strcmp(base + len - 4, ".yml")) len -= 4;
+    if (len >= size) len = size - 1;
+    memcpy(out, base, len);
+    out[len] = '\0';
+}
+
+/* Rules that involve more than one key. */
+static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
+{
+    const char *path = sc->path;
+    const gs_ynode *spec = gs_ytree_find(root, "sea.spectrum");
+    if (spec && (spec->kind != GS_YNODE_SCALAR || strcmp(spec->text, "jonswap")))
+        return gs_key_error(err, spec, "sea.spectrum", "must be jonswap (the only spectrum so far)");
+
+    if (!gs_ytree_find(root, "sim.duration_s")) {
+        int line = gs_ytree_key_line(root, "sim");
+        return gs_error_set(err, GS_ERR_INPUT, path, line, "sim.duration_s",
+                            "missing required value (the simulated time in seconds)");
+    }
+    const gs_ynode *wf = gs_ytree_find(root, "sea.peak_frequency_rad_s");
+    const gs_ynode *tp = gs_ytree_find(root, "sea.peak_period_s");
+    if (wf && tp)
+        return gs_key_error(err, tp->line >= wf->line && wf->line ? tp : wf,
+                            tp->line >= wf->line && wf->line ? "sea.peak_period_s" : "sea.peak_frequency_rad_s",
+                            "give sea.peak_frequency_rad_s or sea.peak_period_s, not both");
+    if (sc->sim.sea.hs_m > 0 && !wf && !tp)
+        return error_at(root, "sea.hs_m", path, err,
+                        "a sea with hs_m > 0 needs sea.peak_frequency_rad_s or sea.peak_period_s");
+
+    static const char *const modes[] = {"control.rudder_deg", "control.schedule", "control.heading_target_deg"};
+    const char *given = NULL;
+    for (int i = 0; i < 3; i++) {
+        const gs_ynode *n = gs_ytree_find(root, modes[i]);
+        if (!n) continue;
+        if (given) {
+            char msg[200];
+            snprintf(msg, sizeof msg, "give only one of control.rudder_deg, control.schedule and "
+                     "control.heading_target_deg (%s is given too)", given);
+            return gs_key_error(err, n, modes[i], "%s", msg);
+        }
+        given = modes[i];
+    }
+    gs_control_desc *c = &sc->sim.control;
+    if (given == modes[0]) {
+        c->schedule_len = 1;
+        c->schedule[0].t_s = 0;
+    } else if (given == modes[2]) {
+        c->mode = GS_CONTROL_HEADING_PID;
+    }
+
+    if (sc->sim.duration_s > 0 && sc->sim.output_period_s > 0) {
+        double dt = sc->sim.dt_s > 0 ? sc->sim.dt_s : 0.01;
+        double k = sc->sim.output_period_s / dt;
+        if (k < 1 - 1e-9 || fabs(k - (double)(long)(k + 0.5)) > 1e-6 * k)
+            return error_at(root, "sim.output_period_s", path, err,
+                            "must be a whole multiple of sim.dt_s");
+    }
+    if (sc->render.end_s > 0 && sc->render.end_s <= sc->render.start_s)
+        return error_at(root, "render.end_s", path, err, "must be after render.start_s");
+    return 0;
+}
+
+/* Where the vehicle comes from when the scene names none: the shipped file,
+ * looked up from the working directory, then from the source tree. If
+ * neither exists the sim's built-in gs_vehicle_paper() (the same numbers,
+ * kept equal by test_scene_vehicle) is used. */
+static void default_vehicle_file(char *out, size_t size)
+{
+    static const char rel[] = "assets/vehicles/paper_2025.yaml";
+    FILE *f = fopen(rel, "rb");
+    if (f) {
+        fclose(f);
+        snprintf(out, size, "%s", rel);
+        return;
+    }
+    snprintf(out, size, "%s/%s", GLIDESIM_SOURCE_DIR, rel);
+    f = fopen(out, "rb");
+    if (f) fclose(f);
+    else out[0] = '\0';
+}
+
+static int load_vehicle(gs_scene *sc, const gs_ynode *root, gs_error *err)
+{
+    gs_vehicle_values vv;
+    memset(&vv, 0, sizeof vv);
+    /* Fields a file leaves out keep the paper's value. */
+    vv.v = gs_vehicle_paper();
+    if (!sc->vehicle_file[0]) default_vehicle_file(sc->vehicle_file, sizeof sc->vehicle_file);
+    if (sc->vehicle_file[0] && gs_vehicle_file_load(&vv, sc->vehicle_file, err)) return -1;
+    const gs_ynode *section = gs_ytree_get(root, "vehicle");
+    if (section && gs_vehicle_apply_overrides(&vv, section, err)) return -1;
+    if (gs_vehicle_load_polar(&vv, err)) return -1;
+    sc->sim.vehicle = vv.v;
+    snprintf(sc->polar_file, sizeof sc->polar_file, "%s", vv.polar_file);
+    return 0;
+}
+
+/* The sim's own check names a desc field; point at the scene line if we can. */
+static int sim_check(gs_scene *sc, const gs_ynode *root, gs_error *err)
+{
+    gs_sim_desc resolved = gs_sim_desc_resolve(&sc->sim);
+    gs_error e;
+    memset(&e, 0, sizeof e);
+    if (gs_sim_desc_check(&resolved, &e)) {
+        e.kind = GS_ERR_INPUT;
+        if (!e.file[0]) {
+            const gs_ynode *n = e.key[0] ? gs_ytree_find(root, e.key) : NULL;
+            snprintf(e.file, sizeof e.file, "%s", n ? n->origin : sc->path);
+            e.line = n ? n->line : 0;
+        }
+        if (err) *err = e;
+        return -1;
+    }
+    sc->sim = resolved;
+    return 0;
+}
+
+static int load_tree(gs_scene *sc, gs_ynode *root, const char *const *sets, int nsets, gs_error *err)
+{
+    if (apply_sets(root, sets, nsets, err)) return -1;
+    gs_keys_desc d = gs_scene_keys(sc);
+    if (gs_keys_apply(&d, root, err)) return -1;
+    if (check_rules(sc, root, err)) return -1;
+    if (load_vehicle(sc, root, err)) return -1;
+    if (sc->rao_file[0]) {
+        if (gs_rao_data_load_wamit(&sc->rao, sc->rao_file, 1.0, err)) {
+            if (err) {
+                err->kind = GS_ERR_INPUT;
+                if (!err->file[0]) snprintf(err->file, sizeof err->file, "%s", sc->rao_file);
+            }
+            return -1;
+        }
+        sc->rao_loaded = 1;
+        sc->sim.loads.rao = &sc->rao;
+    }
+    return sim_check(sc, root, err);
+}
+
+int gs_scene_load(gs_scene *sc, const char *path, const char *const *sets, int nsets, gs_error *err)
+{
+    memset(sc, 0, sizeof *sc);
+    snprintf(sc->path, sizeof sc->path, "%s", path);
+    scene_name(path, sc->name, sizeof sc->name);
+    sc->sim.seed = 1;
+    gs_ynode *root = gs_ytree_load_file(path, err);
+    if (!root) return -1;
+    if (gs_ynode_is_null(root)) {
+        /* An empty file is an empty scene (--set may still fill it). */
+        gs_ytree_free(root);
+        root = gs_ytree_parse("{}", path, err);
+        if (!root) return -1;
+    }
+    int rc;
+    if (root->kind != GS_YNODE_MAP)
+        rc = gs_error_set(err, GS_ERR_INPUT, path, root->line, NULL,
+                          "a scene must be a map of sections (sim:, sea:, ...)");
+    else
+        rc = load_tree(sc, root, sets, nsets, err);
+    gs_ytree_free(root);
+    if (rc) gs_scene_free(sc);
+    return rc;
+}
+
+void gs_scene_free(gs_scene *sc)
+{
+    if (sc->rao_loaded) gs_rao_data_free(&sc->rao);
+    sc->rao_loaded = 0;
+    sc->sim.loads.rao = NULL;
+}
+
+gs_render_settings gs_render_settings_resolve(const gs_render_settings *r)
+{
+    gs_render_settings o = *r;
+    if (!o.width) o.width = 1280;
+    if (!o.height) o.height = 720;
+    if (!(o.fps > 0)) o.fps = 30;
+    if (!o.camera[0]) snprintf(o.camera, sizeof o.camera, "follow");
+    if (!o.video) o.video = 1;
+    if (!o.codec[0]) snprintf(o.codec, sizeof o.codec, "libx264");
+    if (!o.crf) o.crf = 20;
+    if (!o.preset[0]) snprintf(o.preset, sizeof o.preset, "veryfast");
+    if (!o.backend[0]) snprintf(o.backend, sizeof o.backend, "osmesa");
+    if (!o.layout[0]) snprintf(o.layout, sizeof o.layout, "plain");
+    return o;
+}

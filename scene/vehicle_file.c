@@ -1,0 +1,100 @@
+/* vehicle_file: the key table of a vehicle file; see vehicle_file.h. */
+#include "vehicle_file.h"
+
+#include <stddef.h>
+#include <string.h>
+
+#include "../sim/constants.h"
+#include "keys.h"
+
+#define VOFF(field) offsetof(gs_vehicle_values, field)
+#define NUM(name, field, lo, hi, fl) {name, GS_KEY_NUMBER, VOFF(field), 0, 0, lo, hi, fl, NULL}
+/* Sizes and forces: positive; zero would mean "the paper value" to the sim. */
+#define POS(name, field, hi) NUM(name, field, 0, hi, GS_KEY_MIN_OPEN)
+#define NONNEG(name, field, hi) NUM(name, field, 0, hi, 0)
+
+#define BODY(sec, part)                                                          \
+    POS(sec ".mass_kg", part.body.mass_kg, 1e5),                                 \
+    POS(sec ".izz_kg_m2", part.body.izz_kg_m2, 1e5),                             \
+    NONNEG(sec ".added_mass_surge_kg", part.body.added_mass_surge_kg, 1e5),      \
+    NONNEG(sec ".added_mass_sway_kg", part.body.added_mass_sway_kg, 1e5),        \
+    NONNEG(sec ".added_mass_heave_kg", part.body.added_mass_heave_kg, 1e5),      \
+    NONNEG(sec ".added_inertia_yaw_kg_m2", part.body.added_inertia_yaw_kg_m2, 1e5), \
+    NONNEG(sec ".drag_surge_kg_m", part.body.drag_surge_kg_m, 1e6),              \
+    NONNEG(sec ".drag_sway_kg_m", part.body.drag_sway_kg_m, 1e6),                \
+    NONNEG(sec ".drag_heave_kg_m", part.body.drag_heave_kg_m, 1e6),              \
+    NONNEG(sec ".drag_yaw_kg_m2", part.body.drag_yaw_kg_m2, 1e6),                \
+    POS(sec ".length_m", part.body.length_m, 100),                               \
+    POS(sec ".beam_m", part.body.beam_m, 100)
+
+static const char *const UMBILICAL_MODELS[] = {"spring", NULL};
+
+static const gs_key_spec VEHICLE_KEYS[] = {
+    {"float", GS_KEY_SECTION, 0, 0, 0, 0, 0, 0, NULL},
+    BODY("float", v.sf),
+    POS("float.waterplane_area_m2", v.sf.waterplane_area_m2, 1e3),
+    POS("float.hull_depth_m", v.sf.hull_depth_m, 10),
+    NONNEG("float.heave_damping_n_s_m", v.sf.heave_damping_n_s_m, 1e6),
+    {"glider", GS_KEY_SECTION, 0, 0, 0, 0, 0, 0, NULL},
+    BODY("glider", v.sg),
+    NONNEG("glider.wet_weight_n", v.sg.wet_weight_n, 1e5),
+    {"glider.foil_count", GS_KEY_INT, VOFF(v.sg.foil_count), 0, 0, 0, 100, 0, NULL},
+    POS("glider.foil_area_m2", v.sg.foil_area_m2, 10),
+    {"glider.foil_stop_deg", GS_KEY_NUMBER, VOFF(v.sg.foil_stop_rad), 0, GS_DEG, 0, 90, GS_KEY_MIN_OPEN, NULL},
+    {"glider.foil_polar_file", GS_KEY_PATH, VOFF(polar_file), sizeof(((gs_vehicle_values *)0)->polar_file),
+     0, 0, 0, 0, NULL},
+    POS("glider.rudder_area_m2", v.sg.rudder_area_m2, 10),
+    POS("glider.rudder_arm_m", v.sg.rudder_arm_m, 10),
+    POS("glider.rudder_lift_slope_per_rad", v.sg.rudder_lift_slope_per_rad, 20),
+    NONNEG("glider.rudder_cd0", v.sg.rudder_cd0, 2),
+    NONNEG("glider.rudder_cd_k", v.sg.rudder_cd_k, 2),
+    {"umbilical", GS_KEY_SECTION, 0, 0, 0, 0, 0, 0, NULL},
+    {"umbilical.model", GS_KEY_ENUM, VOFF(v.umbilical.model), 0, 0, 0, 0, 0, UMBILICAL_MODELS},
+    POS("umbilical.stiffness_n_m", v.umbilical.stiffness_n_m, 1e9),
+    POS("umbilical.length_m", v.umbilical.length_m, 1000),
+    NONNEG("umbilical.arm_sf_m", v.umbilical.arm_sf_m, 10),
+    NONNEG("umbilical.arm_sg_m", v.umbilical.arm_sg_m, 10),
+    NONNEG("umbilical.wet_weight_n_m", v.umbilical.wet_weight_n_m, 1e4),
+    /* Last: only in a scene's vehicle: section, where the scene reads it. */
+    {"file", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},
+};
+#define N_VEHICLE_KEYS ((int)(sizeof VEHICLE_KEYS / sizeof VEHICLE_KEYS[0]))
+
+int gs_vehicle_file_load(gs_vehicle_values *vv, const char *path, gs_error *err)
+{
+    gs_ynode *root = gs_ytree_load_file(path, err);
+    if (!root) return -1;
+    int rc = 0;
+    if (root->kind != GS_YNODE_MAP)
+        rc = gs_error_set(err, GS_ERR_INPUT, path, root->line, NULL,
+                          "a vehicle file must be a map with float:, glider: and umbilical:");
+    else {
+        gs_keys_desc d = {VEHICLE_KEYS, N_VEHICLE_KEYS - 1, "", vv};
+        rc = gs_keys_apply(&d, root, err);
+    }
+    gs_ytree_free(root);
+    return rc;
+}
+
+int gs_vehicle_apply_overrides(gs_vehicle_values *vv, const gs_ynode *section, gs_error *err)
+{
+    gs_keys_desc d = {VEHICLE_KEYS, N_VEHICLE_KEYS, "vehicle.", vv};
+    return gs_keys_apply(&d, section, err);
+}
+
+int gs_vehicle_load_polar(gs_vehicle_values *vv, gs_error *err)
+{
+    if (!vv->polar_file[0]) return 0;
+    if (gs_polar_load_csv(&vv->v.sg.foil_polar, vv->polar_file, err)) {
+        if (err && !err->file[0]) snprintf(err->file, sizeof err->file, "%s", vv->polar_file);
+        if (err) err->kind = GS_ERR_INPUT;
+        return -1;
+    }
+    return 0;
+}
+
+void gs_vehicle_write_json_members(const gs_vehicle_values *vv, gs_json *j)
+{
+    gs_keys_desc d = {VEHICLE_KEYS, N_VEHICLE_KEYS - 1, "", (void *)vv};
+    gs_keys_write_members(&d, j, "");
+}
