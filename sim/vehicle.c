@@ -67,11 +67,11 @@ gs_vehicle gs_vehicle_paper(void)
     v.sg.wet_weight_n = 239.0;
     v.sg.foil_count = 12;
     v.sg.foil_area_m2 = 0.113;                  /* choice: per foil */
-    v.sg.foil_stop_rad = 24.0 * GS_DEG;         /* choice: calibrated at condition A */
+    v.sg.foil_stop_rad = 29.0 * GS_DEG;         /* choice: calibrated at condition A */
     v.sg.foil_polar = naca0012();
     v.sg.rudder_area_m2 = 0.035;
     v.sg.rudder_arm_m = 0.9;
-    v.sg.rudder_lift_slope_per_rad = 6.0;       /* choice: calibrated at condition A */
+    v.sg.rudder_lift_slope_per_rad = 7.8;       /* choice: calibrated at condition A */
     v.sg.rudder_cd0 = 0.02;
     v.sg.rudder_cd_k = 0.05;
     v.umbilical = (gs_umbilical_params){

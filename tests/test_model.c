@@ -67,12 +67,41 @@ static void test_waves_propel(void **state)
     gs_record_free(&r);
 }
 
+/* The float is a wave follower (heave natural frequency ~8 rad/s, far above
+ * the sea's 0.5-2 rad/s; physics notes (b)): its heave tracks the surface. */
+static void test_float_follows_the_surface(void **state)
+{
+    (void)state;
+    gs_sim_desc d = {.duration_s = 120.0, .sea = {.hs_m = 1.25, .peak_frequency_rad_s = 0.84}};
+    gs_metrics m;
+    gs_record r = run(&d, &m);
+    double sxy = 0.0, sxx = 0.0, syy = 0.0, mx = 0.0, my = 0.0;
+    size_t n = 0;
+    for (size_t i = 200; i < r.n; i++, n++) {
+        mx += -r.samples[i].sf.down_m;
+        my += r.samples[i].wave_elevation_sf_m;
+    }
+    mx /= n;
+    my /= n;
+    for (size_t i = 200; i < r.n; i++) {
+        double x = -r.samples[i].sf.down_m - mx, y = r.samples[i].wave_elevation_sf_m - my;
+        sxy += x * y;
+        sxx += x * x;
+        syy += y * y;
+    }
+    double corr = sxy / sqrt(sxx * syy), gain = sqrt(sxx / syy);
+    assert_true(corr > 0.95);
+    assert_true(gain > 0.85 && gain < 1.15);
+    gs_record_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_calm_water_equilibrium),
         cmocka_unit_test(test_current_carries_both),
         cmocka_unit_test(test_waves_propel),
+        cmocka_unit_test(test_float_follows_the_surface),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
