@@ -26,8 +26,7 @@ static inline double round_nearest(double x) { return (x + ROUNDER) - ROUNDER; }
 static inline double sin_poly(double r)
 {
     double z = r * r;
-    double p = -1.0 / 355687428096000.0;          /* -1/17! */
-    p = p * z + 1.0 / 1307674368000.0;            /* 1/15! */
+    double p = z * (-1.0 / 355687428096000.0) + 1.0 / 1307674368000.0; /* -1/17!, 1/15! */
     p = p * z - 1.0 / 6227020800.0;               /* 1/13! */
     p = p * z + 1.0 / 39916800.0;                 /* 1/11! */
     p = p * z - 1.0 / 362880.0;                   /* 1/9! */
@@ -40,8 +39,7 @@ static inline double sin_poly(double r)
 static inline double cos_poly(double r)
 {
     double z = r * r;
-    double p = 1.0 / 6402373705728000.0;          /* 1/18! */
-    p = p * z - 1.0 / 20922789888000.0;           /* -1/16! */
+    double p = z * (1.0 / 6402373705728000.0) - 1.0 / 20922789888000.0; /* 1/18!, -1/16! */
     p = p * z + 1.0 / 87178291200.0;              /* 1/14! */
     p = p * z - 1.0 / 479001600.0;                /* -1/12! */
     p = p * z + 1.0 / 3628800.0;                  /* 1/10! */
@@ -68,9 +66,66 @@ void gs_sincos(double x, double *s, double *c) { sincos_one(x, s, c); }
 double gs_sin(double x) { double s, c; sincos_one(x, &s, &c); return s; }
 double gs_cos(double x) { double s, c; sincos_one(x, &s, &c); return c; }
 
+/* Two lanes at a time (one SSE2 register; wider ISAs just use more) with GCC/Clang vector extensions: element-wise IEEE
+ * operations only, so each lane gives exactly the scalar sincos_one result
+ * (tests/test_detmath.c checks) while the compiler emits SIMD code. The
+ * quadrant comes from the low bits of x * 2/pi + 1.5 * 2^52, which hold n mod 4. */
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2i __attribute__((vector_size(16)));
+
+static inline v2d v2_poly_sin(v2d r)
+{
+    v2d z = r * r;
+    v2d p = z * (-1.0 / 355687428096000.0) + 1.0 / 1307674368000.0;
+    p = p * z - 1.0 / 6227020800.0;
+    p = p * z + 1.0 / 39916800.0;
+    p = p * z - 1.0 / 362880.0;
+    p = p * z + 1.0 / 5040.0;
+    p = p * z - 1.0 / 120.0;
+    p = p * z + 1.0 / 6.0;
+    return r - r * z * p;
+}
+
+static inline v2d v2_poly_cos(v2d r)
+{
+    v2d z = r * r;
+    v2d p = z * (1.0 / 6402373705728000.0) - 1.0 / 20922789888000.0;
+    p = p * z + 1.0 / 87178291200.0;
+    p = p * z - 1.0 / 479001600.0;
+    p = p * z + 1.0 / 3628800.0;
+    p = p * z - 1.0 / 40320.0;
+    p = p * z + 1.0 / 720.0;
+    p = p * z - 1.0 / 24.0;
+    p = p * z + 0.5;
+    return 1.0 - z * p;
+}
+
+static inline void v2_sincos(v2d x, v2d *s, v2d *c)
+{
+    v2d t = x * TWO_OVER_PI + ROUNDER;
+    v2d n = t - ROUNDER;
+    v2d r = ((x - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
+    v2d sr = v2_poly_sin(r), cr = v2_poly_cos(r);
+    v2i q = (v2i)t & 3;
+    v2i swap = (q & 1) != 0, neg_s = (q & 2) != 0, neg_c = ((q + 1) & 2) != 0;
+    v2i sv = (swap & (v2i)cr) | (~swap & (v2i)sr);
+    v2i cv = (swap & (v2i)sr) | (~swap & (v2i)cr);
+    const v2i sign = {(long long)0x8000000000000000ull, (long long)0x8000000000000000ull};
+    *s = (v2d)(sv ^ (neg_s & sign));
+    *c = (v2d)(cv ^ (neg_c & sign));
+}
+
 void gs_sincos_batch(int n, const double *x, double *s, double *c)
 {
-    for (int i = 0; i < n; i++) {
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        v2d xv, sv, cv;
+        memcpy(&xv, x + i, sizeof xv);
+        v2_sincos(xv, &sv, &cv);
+        if (s) memcpy(s + i, &sv, sizeof sv);
+        if (c) memcpy(c + i, &cv, sizeof cv);
+    }
+    for (; i < n; i++) {
         double si, ci;
         sincos_one(x[i], &si, &ci);
         if (s) s[i] = si;

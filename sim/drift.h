@@ -14,7 +14,10 @@
 
 typedef struct gs_drift {
     int n;
-    double *c_x, *c_y;          /* 1/2 rho g R^2 B, 1/2 rho g R^2 L per component (N/m^2) */
+    /* per component, with c_x = 1/2 rho g R^2 B and c_y = 1/2 rho g R^2 L: */
+    double *cos_dir, *sin_dir;  /* of the travel direction */
+    double *mean_x, *mean_y;    /* a^2 c */
+    double *root_x, *root_y;    /* a sqrt(c) */
     double *dcos_x, *dcos_y;    /* scratch: direction cosines at the current heading */
 } gs_drift;
 

@@ -82,6 +82,8 @@ static size_t idx(const gs_rao_table *t, int head, int mode, int comp)
     return ((size_t)head * GS_MODES + (size_t)mode) * (size_t)t->n_comp + (size_t)comp;
 }
 
+static void table_finish(gs_rao_table *t, const gs_wave_field *wf);
+
 int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_vehicle *v,
                           int diffraction, gs_error *err)
 {
@@ -95,6 +97,7 @@ int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_veh
                 t->im[idx(t, h, m, i)] = im[m];
             }
         }
+    table_finish(t, wf);
     return 0;
 }
 
@@ -105,27 +108,78 @@ void gs_rao_table_free(gs_rao_table *t)
     memset(t, 0, sizeof *t);
 }
 
+/* Fixed-order sum of R[i] c[i] - I[i] s[i] (four interleaved partial sums). */
+static double dot_re(int n, const double *R, const double *I, const double *c, const double *s)
+{
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        a0 += R[i] * c[i] - I[i] * s[i];
+        a1 += R[i + 1] * c[i + 1] - I[i + 1] * s[i + 1];
+        a2 += R[i + 2] * c[i + 2] - I[i + 2] * s[i + 2];
+        a3 += R[i + 3] * c[i + 3] - I[i + 3] * s[i + 3];
+    }
+    for (; i < n; i++) a0 += R[i] * c[i] - I[i] * s[i];
+    return (a0 + a1) + (a2 + a3);
+}
+
+/* Position of relative heading beta in the table: rows h0, h1 and weight w1. */
+static void head_weights(const gs_rao_table *t, double beta, int *h0, int *h1, double *w1)
+{
+    double u = beta / t->d_head_rad;
+    u -= t->n_head * floor(u / t->n_head);      /* [0, n_head) */
+    int h = (int)u;
+    if (h >= t->n_head) h = 0;
+    *h0 = h;
+    *h1 = h + 1 == t->n_head ? 0 : h + 1;
+    *w1 = u - h;
+}
+
 void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi,
                    const double *cph, const double *sph, double f[GS_MODES])
 {
+    int n = wf->n;
+    if (t->one_direction) {
+        /* long-crested sea: one pair of rows for all components */
+        int h0, h1;
+        double w1;
+        head_weights(t, wf->dir_rad[0] - psi, &h0, &h1, &w1);
+        for (int m = 0; m < GS_MODES; m++) {
+            double f0 = dot_re(n, t->re + idx(t, h0, m, 0), t->im + idx(t, h0, m, 0), cph, sph);
+            double f1 = dot_re(n, t->re + idx(t, h1, m, 0), t->im + idx(t, h1, m, 0), cph, sph);
+            f[m] = (1.0 - w1) * f0 + w1 * f1;
+        }
+        return;
+    }
     double acc[GS_MODES][4];
     memset(acc, 0, sizeof acc);
-    for (int i = 0; i < wf->n; i++) {
-        double beta = wf->dir_rad[i] - psi;
-        double u = beta / t->d_head_rad;
-        u -= t->n_head * floor(u / t->n_head);      /* [0, n_head) */
-        int h0 = (int)u;
-        if (h0 >= t->n_head) h0 = 0;
-        int h1 = h0 + 1 == t->n_head ? 0 : h0 + 1;
-        double w1 = u - h0, w0 = 1.0 - w1;
-        double ac = wf->amp_m[i] * cph[i], as = wf->amp_m[i] * sph[i];
+    for (int i = 0; i < n; i++) {
+        int h0, h1;
+        double w1;
+        head_weights(t, wf->dir_rad[i] - psi, &h0, &h1, &w1);
+        double w0 = 1.0 - w1;
         for (int m = 0; m < GS_MODES; m++) {
             double re = w0 * t->re[idx(t, h0, m, i)] + w1 * t->re[idx(t, h1, m, i)];
             double im = w0 * t->im[idx(t, h0, m, i)] + w1 * t->im[idx(t, h1, m, i)];
-            acc[m][i & 3] += re * ac - im * as;   /* Re{(re + i im)(cos + i sin)} */
+            acc[m][i & 3] += re * cph[i] - im * sph[i];   /* Re{(re + i im)(cos + i sin)} */
         }
     }
     for (int m = 0; m < GS_MODES; m++) f[m] = (acc[m][0] + acc[m][1]) + (acc[m][2] + acc[m][3]);
+}
+
+/* Scales the table by the component amplitudes (the sums then need only the
+ * phases) and notes whether the sea is long-crested. */
+static void table_finish(gs_rao_table *t, const gs_wave_field *wf)
+{
+    for (int h = 0; h < t->n_head; h++)
+        for (int m = 0; m < GS_MODES; m++)
+            for (int i = 0; i < wf->n; i++) {
+                t->re[idx(t, h, m, i)] *= wf->amp_m[i];
+                t->im[idx(t, h, m, i)] *= wf->amp_m[i];
+            }
+    t->one_direction = 1;
+    for (int i = 1; i < wf->n; i++)
+        if (wf->dir_rad[i] != wf->dir_rad[0]) t->one_direction = 0;
 }
 
 /* ---- WAMIT .3 data onto the component frequencies ---- */
@@ -269,6 +323,7 @@ int gs_rao_table_make_wamit(gs_rao_table *t, const gs_wave_field *wf, const gs_r
                 double hw = -h * t->d_head_rad / GS_DEG;
                 grid_eval(&g, m, wf->omega_rad_s[i], hw, &t->re[idx(t, h, m, i)], &t->im[idx(t, h, m, i)]);
             }
+    table_finish(t, wf);
     rc = 0;
 done:
     free(tmp);

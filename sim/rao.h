@@ -21,7 +21,8 @@ typedef struct gs_rao_table {
     int n_comp;
     int n_head;                 /* headings 0, d, 2d, ... (2 pi excluded) */
     double d_head_rad;
-    double *re, *im;            /* [head][mode][comp] */
+    double *re, *im;            /* a_i H: [head][mode][comp], scaled by the amplitude */
+    int one_direction;          /* every component travels the same way */
 } gs_rao_table;
 
 /* The built-in closed-form Froude-Krylov box (L x B x static draft) with the

@@ -90,7 +90,7 @@ static void test_wamit_conventions(void **state)
     for (int i = 0; i < wf.n; i++) {
         size_t base_p = ((size_t)h_port * GS_MODES) * (size_t)t.n_comp + (size_t)i;
         size_t base_s = ((size_t)h_stbd * GS_MODES) * (size_t)t.n_comp + (size_t)i;
-        double rg = GS_RHO_KG_M3 * GS_G_M_S2;
+        double rg = GS_RHO_KG_M3 * GS_G_M_S2 * wf.amp_m[i];   /* the table holds a_i H */
         assert_true(fabs(t.re[base_p + (size_t)GS_MODE_HEAVE * t.n_comp] + rg) < 1e-6);   /* z down: -rho g */
         assert_true(fabs(t.im[base_p + (size_t)GS_MODE_SWAY * t.n_comp] + rg) < 1e-6);    /* toward port: -y */
         assert_true(fabs(t.im[base_s + (size_t)GS_MODE_SWAY * t.n_comp] - rg) < 1e-6);    /* mirrored: +y */
