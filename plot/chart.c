@@ -1,0 +1,582 @@
+/* chart: layout and drawing of one axes panel; see chart.h. The look follows
+ * matplotlib's defaults where they are good (outward ticks, thin frame, a
+ * framed legend placed where it covers fewest points) with a light grid as
+ * in most journal figures. */
+#include "chart.h"
+
+#include <math.h>
+#include <pango/pangocairo.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ticks.h"
+
+#define FONT_FAMILY "DejaVu Sans"
+#define PI 3.14159265358979323846
+
+static const gs_rgb PALETTE[] = {
+    {0.000, 0.447, 0.698},   /* blue #0072B2 */
+    {0.835, 0.369, 0.000},   /* vermillion #D55E00 */
+    {0.000, 0.620, 0.451},   /* bluish green #009E73 */
+    {0.800, 0.475, 0.655},   /* reddish purple #CC79A7 */
+    {0.902, 0.624, 0.000},   /* orange #E69F00 */
+    {0.337, 0.706, 0.914},   /* sky blue #56B4E9 */
+    {0.000, 0.000, 0.000},   /* black */
+};
+
+gs_rgb gs_chart_palette(int i)
+{
+    int n = (int)(sizeof PALETTE / sizeof PALETTE[0]);
+    return PALETTE[((i % n) + n) % n];
+}
+
+gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, size_t n,
+                               size_t n_fit, gs_line_style style, int is_data)
+{
+    if (ch->n_series >= GS_CHART_SERIES_MAX) return NULL;
+    gs_series *s = &ch->series[ch->n_series++];
+    s->x = x;
+    s->y = y;
+    s->n = n;
+    s->n_fit = n_fit < n ? n : n_fit;
+    s->style = style;
+    s->is_data = is_data;
+    return s;
+}
+
+void gs_chart_add_legend(gs_chart *ch, const char *markup, gs_line_style style)
+{
+    if (ch->n_legend >= GS_CHART_LEGEND_MAX) return;
+    gs_legend_entry *e = &ch->legend[ch->n_legend++];
+    snprintf(e->markup, sizeof e->markup, "%s", markup);
+    e->style = style;
+}
+
+void gs_chart_add_note(gs_chart *ch, double x, double y, const char *markup)
+{
+    if (ch->n_notes >= GS_CHART_NOTES_MAX) return;
+    gs_note *n = &ch->notes[ch->n_notes++];
+    n->x = x;
+    n->y = y;
+    snprintf(n->markup, sizeof n->markup, "%s", markup);
+}
+
+/* ---- text ---------------------------------------------------------------- */
+
+typedef struct chart_ctx {
+    const gs_chart *ch;
+    cairo_t *cr;
+    PangoContext *pc;
+    PangoFontDescription *font;
+    gs_plot_info *info;
+    double font_pt;
+    /* layout results */
+    double ax, ay, aw, ah;              /* plot area */
+    double xmin, xmax, ymin, ymax;
+    gs_ticks xt, yt;
+} chart_ctx;
+
+/* Unhinted metrics at 72 dpi: one pango point is one drawing unit, and the
+ * layout is the same on the PNG, SVG and PDF surfaces (hinting would snap
+ * glyph advances to the PNG's pixel grid and move the text). */
+static int text_begin(chart_ctx *c)
+{
+    c->pc = pango_cairo_create_context(c->cr);
+    if (!c->pc) return -1;
+    pango_cairo_context_set_resolution(c->pc, 72.0);
+    cairo_font_options_t *fo = cairo_font_options_create();
+    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
+    pango_cairo_context_set_font_options(c->pc, fo);
+    cairo_font_options_destroy(fo);
+    c->font = pango_font_description_from_string(FONT_FAMILY);
+    pango_font_description_set_size(c->font, (int)lround(c->font_pt * PANGO_SCALE));
+    return 0;
+}
+
+static void text_end(chart_ctx *c)
+{
+    if (c->font) pango_font_description_free(c->font);
+    if (c->pc) g_object_unref(c->pc);
+}
+
+static PangoLayout *text_layout(chart_ctx *c, const char *markup, double scale)
+{
+    PangoLayout *l = pango_layout_new(c->pc);
+    PangoFontDescription *fd = pango_font_description_copy(c->font);
+    pango_font_description_set_size(fd, (int)lround(c->font_pt * scale * PANGO_SCALE));
+    pango_layout_set_font_description(l, fd);
+    pango_font_description_free(fd);
+    pango_layout_set_markup(l, markup, -1);
+    return l;
+}
+
+static void text_size(chart_ctx *c, const char *markup, double scale, double *w, double *h)
+{
+    PangoLayout *l = text_layout(c, markup, scale);
+    PangoRectangle log;
+    pango_layout_get_extents(l, NULL, &log);
+    *w = (double)log.width / PANGO_SCALE;
+    *h = (double)log.height / PANGO_SCALE;
+    g_object_unref(l);
+}
+
+static void record_text(chart_ctx *c, PangoLayout *l, const char *role, double x, double y,
+                        double w, double h)
+{
+    gs_plot_info *in = c->info;
+    if (!in || in->n_texts >= GS_PLOT_TEXTS_MAX) return;
+    gs_plot_text *t = &in->texts[in->n_texts++];
+    snprintf(t->text, sizeof t->text, "%s", pango_layout_get_text(l));
+    snprintf(t->role, sizeof t->role, "%s", role);
+    t->x = x;
+    t->y = y;
+    t->w = w;
+    t->h = h;
+}
+
+/* Draws markup with its box anchored at (x, y): fx, fy in 0..1 pick the
+ * anchor point inside the box (0,0 top left). rotate: 90 deg counter-clockwise. */
+static void text_draw(chart_ctx *c, const char *markup, double scale, double x, double y,
+                      double fx, double fy, int rotate, const char *role)
+{
+    PangoLayout *l = text_layout(c, markup, scale);
+    PangoRectangle log;
+    pango_layout_get_extents(l, NULL, &log);
+    double w = (double)log.width / PANGO_SCALE, h = (double)log.height / PANGO_SCALE;
+    cairo_t *cr = c->cr;
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    if (rotate) {
+        cairo_translate(cr, x, y);
+        cairo_rotate(cr, -PI / 2);
+        cairo_move_to(cr, -fx * w, -fy * h);
+        record_text(c, l, role, x - fy * h, y - (1 - fx) * w, h, w);
+    } else {
+        cairo_move_to(cr, x - fx * w, y - fy * h);
+        record_text(c, l, role, x - fx * w, y - fy * h, w, h);
+    }
+    pango_cairo_update_layout(cr, l);
+    pango_cairo_show_layout(cr, l);
+    cairo_restore(cr);
+    g_object_unref(l);
+}
+
+/* ---- layout -------------------------------------------------------------- */
+
+static int data_bounds(const gs_chart *ch, double *x0, double *x1, double *y0, double *y1)
+{
+    *x0 = *y0 = INFINITY;
+    *x1 = *y1 = -INFINITY;
+    for (int s = 0; s < ch->n_series; s++) {
+        const gs_series *se = &ch->series[s];
+        for (size_t i = 0; i < se->n_fit; i++) {
+            double x = se->x[i], y = se->y[i];
+            if (!isfinite(x) || !isfinite(y)) continue;
+            if (x < *x0) *x0 = x;
+            if (x > *x1) *x1 = x;
+            if (y < *y0) *y0 = y;
+            if (y > *y1) *y1 = y;
+        }
+    }
+    return isfinite(*x0) ? 0 : -1;
+}
+
+static int clampi(int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+static double max_label_width(chart_ctx *c, const gs_ticks *t)
+{
+    double wmax = 0;
+    for (int i = 0; i < t->n; i++) {
+        char buf[64];
+        double w, h;
+        gs_ticks_label(t->v[i], t->decimals, buf, sizeof buf);
+        text_size(c, buf, 1.0, &w, &h);
+        if (w > wmax) wmax = w;
+    }
+    return wmax;
+}
+
+/* Equal scaling: widen the shorter data span so one metre has the same
+ * length on both axes, centred on the data, with one tick step for both. */
+static void fit_equal(chart_ctx *c, double x0, double x1, double y0, double y1)
+{
+    double padx = 0.04 * fmax(x1 - x0, y1 - y0), pady = padx;
+    if (padx <= 0) padx = pady = 1.0;
+    x0 -= padx; x1 += padx; y0 -= pady; y1 += pady;
+    double k = fmax((x1 - x0) / c->aw, (y1 - y0) / c->ah);    /* data units per pt */
+    double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
+    c->xmin = xm - 0.5 * k * c->aw; c->xmax = xm + 0.5 * k * c->aw;
+    c->ymin = ym - 0.5 * k * c->ah; c->ymax = ym + 0.5 * k * c->ah;
+    gs_ticks tx, ty;
+    gs_ticks_make(c->xmin, c->xmax, clampi((int)(c->aw / (6 * c->font_pt)), 3, 10), &tx);
+    gs_ticks_make(c->ymin, c->ymax, clampi((int)(c->ah / (3 * c->font_pt)), 3, 8), &ty);
+    /* the finer step when both axes can take it without crowding */
+    int mx = clampi((int)(c->aw / (6 * c->font_pt)), 3, 10), my = clampi((int)(c->ah / (3 * c->font_pt)), 3, 8);
+    double step = fmin(tx.step, ty.step);
+    if ((c->xmax - c->xmin) / step > mx + 1 || (c->ymax - c->ymin) / step > my + 1) step = fmax(tx.step, ty.step);
+    gs_ticks_inside(c->xmin, c->xmax, step, &c->xt);
+    gs_ticks_inside(c->ymin, c->ymax, step, &c->yt);
+}
+
+static void fit_free(chart_ctx *c, double x0, double x1, double y0, double y1)
+{
+    gs_ticks_make(x0, x1, clampi((int)(c->aw / (6 * c->font_pt)), 3, 10), &c->xt);
+    gs_ticks_make(y0, y1, clampi((int)(c->ah / (3 * c->font_pt)), 3, 8), &c->yt);
+    c->ymin = c->yt.first;
+    c->ymax = c->yt.last;
+    if (c->ch->x_tight && x1 > x0) {
+        c->xmin = x0;
+        c->xmax = x1;
+        gs_ticks_inside(x0, x1, c->xt.step, &c->xt);
+    } else {
+        c->xmin = c->xt.first;
+        c->xmax = c->xt.last;
+    }
+}
+
+static int layout(chart_ctx *c, double width, double height)
+{
+    const gs_chart *ch = c->ch;
+    double x0, x1, y0, y1;
+    if (data_bounds(ch, &x0, &x1, &y0, &y1)) return -1;
+    double f = c->font_pt, pad = 0.5 * f, tick = 0.4 * f, w;
+    double title_h = 0, xl_h = 0, yl_h = 0, tick_h;
+    if (ch->title) { text_size(c, ch->title, 1.15, &w, &title_h); }
+    text_size(c, ch->xlabel, 1.0, &w, &xl_h);
+    text_size(c, ch->ylabel, 1.0, &w, &yl_h);
+    text_size(c, "0123456789", 1.0, &w, &tick_h);
+    double top = ch->title ? title_h + 1.5 * pad : pad + 0.5 * tick_h;
+    double bottom = tick + 0.3 * f + tick_h + pad + xl_h + pad;
+    double right = 2.5 * f;
+    double ylab_w = 2.5 * f;
+    /* The y tick labels' width depends on the ticks, which depend on the
+     * plot height: two rounds settle it. */
+    for (int round = 0; round < 2; round++) {
+        double left = pad + yl_h + pad + ylab_w + 0.3 * f + tick;
+        c->ax = left;
+        c->ay = top;
+        c->aw = width - left - right;
+        c->ah = height - top - bottom;
+        if (c->aw < 4 * f || c->ah < 4 * f) return -1;
+        if (ch->equal_aspect) fit_equal(c, x0, x1, y0, y1);
+        else fit_free(c, x0, x1, y0, y1);
+        ylab_w = max_label_width(c, &c->yt);
+    }
+    return 0;
+}
+
+static double map_x(const chart_ctx *c, double x)
+{
+    return c->ax + (x - c->xmin) / (c->xmax - c->xmin) * c->aw;
+}
+
+static double map_y(const chart_ctx *c, double y)
+{
+    double t = (y - c->ymin) / (c->ymax - c->ymin);
+    return c->ch->y_down ? c->ay + t * c->ah : c->ay + (1 - t) * c->ah;
+}
+
+/* ---- drawing ------------------------------------------------------------- */
+
+static void set_dash(cairo_t *cr, gs_dash dash, double lw)
+{
+    /* patterns in units of the line width, as matplotlib's scaled dashes */
+    static const double DASHED[] = {3.7, 1.6}, LONG[] = {6.4, 2.4}, DOTTED[] = {1.0, 1.65};
+    const double *pat = NULL;
+    double d[2];
+    if (dash == GS_DASH_DASHED) pat = DASHED;
+    else if (dash == GS_DASH_LONG) pat = LONG;
+    else if (dash == GS_DASH_DOTTED) pat = DOTTED;
+    if (!pat) { cairo_set_dash(cr, NULL, 0, 0); return; }
+    double s = lw < 0.8 ? 0.8 : lw;
+    d[0] = pat[0] * s;
+    d[1] = pat[1] * s;
+    cairo_set_dash(cr, d, 2, 0);
+}
+
+static void draw_marker(cairo_t *cr, gs_line_style st, double x, double y)
+{
+    double r = 0.5 * (st.marker_pt > 0 ? st.marker_pt : 5.0);
+    cairo_new_path(cr);
+    if (st.marker == GS_MARK_SQUARE) cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+    else cairo_arc(cr, x, y, r, 0, 2 * PI);
+    if (st.marker == GS_MARK_OPEN_CIRCLE) cairo_set_source_rgb(cr, 1, 1, 1);
+    else cairo_set_source_rgb(cr, st.color.r, st.color.g, st.color.b);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.6);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+}
+
+static void draw_series(chart_ctx *c, const gs_series *s)
+{
+    cairo_t *cr = c->cr;
+    const gs_line_style *st = &s->style;
+    if (st->width_pt > 0 && s->n >= 2) {
+        cairo_new_path(cr);
+        int pen = 0;
+        for (size_t i = 0; i < s->n; i++) {
+            if (!isfinite(s->x[i]) || !isfinite(s->y[i])) { pen = 0; continue; }
+            double px = map_x(c, s->x[i]), py = map_y(c, s->y[i]);
+            if (pen) cairo_line_to(cr, px, py);
+            else cairo_move_to(cr, px, py);
+            pen = 1;
+        }
+        cairo_set_source_rgb(cr, st->color.r, st->color.g, st->color.b);
+        cairo_set_line_width(cr, st->width_pt);
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+        set_dash(cr, st->dash, st->width_pt);
+        cairo_stroke(cr);
+        if (s->is_data && c->info) c->info->n_data_paths++;
+    }
+    if (st->marker != GS_MARK_NONE)
+        for (size_t i = 0; i < s->n; i++)
+            if (isfinite(s->x[i]) && isfinite(s->y[i]))
+                draw_marker(cr, *st, map_x(c, s->x[i]), map_y(c, s->y[i]));
+}
+
+static void draw_grid(chart_ctx *c)
+{
+    cairo_t *cr = c->cr;
+    cairo_set_source_rgb(cr, 0.87, 0.87, 0.87);
+    cairo_set_line_width(cr, 0.5);
+    cairo_set_dash(cr, NULL, 0, 0);
+    for (int i = 0; i < c->xt.n; i++) {
+        double px = map_x(c, c->xt.v[i]);
+        cairo_move_to(cr, px, c->ay);
+        cairo_line_to(cr, px, c->ay + c->ah);
+    }
+    for (int i = 0; i < c->yt.n; i++) {
+        double py = map_y(c, c->yt.v[i]);
+        cairo_move_to(cr, c->ax, py);
+        cairo_line_to(cr, c->ax + c->aw, py);
+    }
+    cairo_stroke(cr);
+}
+
+static void draw_axes(chart_ctx *c)
+{
+    cairo_t *cr = c->cr;
+    double f = c->font_pt, tick = 0.4 * f;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.8);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_rectangle(cr, c->ax, c->ay, c->aw, c->ah);
+    for (int i = 0; i < c->xt.n; i++) {
+        double px = map_x(c, c->xt.v[i]);
+        cairo_move_to(cr, px, c->ay + c->ah);
+        cairo_line_to(cr, px, c->ay + c->ah + tick);
+    }
+    for (int i = 0; i < c->yt.n; i++) {
+        double py = map_y(c, c->yt.v[i]);
+        cairo_move_to(cr, c->ax, py);
+        cairo_line_to(cr, c->ax - tick, py);
+    }
+    cairo_stroke(cr);
+    char buf[64];
+    double ymax_label_w = 0;
+    for (int i = 0; i < c->xt.n; i++) {
+        gs_ticks_label(c->xt.v[i], c->xt.decimals, buf, sizeof buf);
+        text_draw(c, buf, 1.0, map_x(c, c->xt.v[i]), c->ay + c->ah + tick + 0.3 * f, 0.5, 0, 0, "xtick");
+    }
+    for (int i = 0; i < c->yt.n; i++) {
+        double w, h;
+        gs_ticks_label(c->yt.v[i], c->yt.decimals, buf, sizeof buf);
+        text_size(c, buf, 1.0, &w, &h);
+        if (w > ymax_label_w) ymax_label_w = w;
+        text_draw(c, buf, 1.0, c->ax - tick - 0.3 * f, map_y(c, c->yt.v[i]), 1, 0.5, 0, "ytick");
+    }
+    double th, tw;
+    text_size(c, "0", 1.0, &tw, &th);
+    text_draw(c, c->ch->xlabel, 1.0, c->ax + 0.5 * c->aw, c->ay + c->ah + tick + 0.3 * f + th + 0.5 * f,
+              0.5, 0, 0, "xlabel");
+    text_draw(c, c->ch->ylabel, 1.0, c->ax - tick - 0.3 * f - ymax_label_w - 0.5 * f, c->ay + 0.5 * c->ah,
+              0.5, 1, 1, "ylabel");
+    if (c->ch->title)
+        text_draw(c, c->ch->title, 1.15, c->ax + 0.5 * c->aw, c->ay - 0.75 * f, 0.5, 1, 0, "title");
+}
+
+static void draw_notes(chart_ctx *c)
+{
+    for (int i = 0; i < c->ch->n_notes; i++) {
+        const gs_note *n = &c->ch->notes[i];
+        text_draw(c, n->markup, 0.85, map_x(c, n->x), map_y(c, n->y) - 0.6 * c->font_pt, 0.5, 1, 0, "note");
+    }
+}
+
+/* ---- legend -------------------------------------------------------------- */
+
+typedef struct legend_geom {
+    double w, h, row_h, swatch, gap, pad;
+} legend_geom;
+
+static legend_geom legend_measure(chart_ctx *c)
+{
+    legend_geom g;
+    double f = c->font_pt;
+    g.swatch = 2.0 * f;
+    g.gap = 0.6 * f;
+    g.pad = 0.5 * f;
+    g.row_h = 0;
+    double wmax = 0;
+    for (int i = 0; i < c->ch->n_legend; i++) {
+        double w, h;
+        text_size(c, c->ch->legend[i].markup, 1.0, &w, &h);
+        if (w > wmax) wmax = w;
+        if (h > g.row_h) g.row_h = h;
+    }
+    g.w = 2 * g.pad + g.swatch + g.gap + wmax;
+    g.h = 2 * g.pad + c->ch->n_legend * g.row_h;
+    return g;
+}
+
+/* Does segment p-q touch the box? Liang-Barsky clipping against the box. */
+static int segment_hits_box(double px, double py, double qx, double qy, double bx, double by, double bw, double bh)
+{
+    double t0 = 0, t1 = 1, dx = qx - px, dy = qy - py;
+    double p[4] = {-dx, dx, -dy, dy};
+    double q[4] = {px - bx, bx + bw - px, py - by, by + bh - py};
+    for (int i = 0; i < 4; i++) {
+        if (p[i] == 0) {
+            if (q[i] < 0) return 0;
+            continue;
+        }
+        double r = q[i] / p[i];
+        if (p[i] < 0) { if (r > t1) return 0; if (r > t0) t0 = r; }
+        else { if (r < t0) return 0; if (r < t1) t1 = r; }
+    }
+    return 1;
+}
+
+/* How much of the drawing a legend box at (bx, by) would hide: line
+ * segments and markers under it, and notes (weighted: hiding a label is worse). */
+static long points_in_box(chart_ctx *c, double bx, double by, double bw, double bh)
+{
+    long count = 0;
+    for (int s = 0; s < c->ch->n_series; s++) {
+        const gs_series *se = &c->ch->series[s];
+        int pen = 0;
+        double lx = 0, ly = 0;
+        for (size_t i = 0; i < se->n; i++) {
+            if (!isfinite(se->x[i]) || !isfinite(se->y[i])) { pen = 0; continue; }
+            double px = map_x(c, se->x[i]), py = map_y(c, se->y[i]);
+            if (se->style.width_pt > 0 && pen) count += segment_hits_box(lx, ly, px, py, bx, by, bw, bh);
+            else if (px >= bx && px <= bx + bw && py >= by && py <= by + bh) count++;
+            lx = px;
+            ly = py;
+            pen = 1;
+        }
+    }
+    for (int i = 0; i < c->ch->n_notes; i++) {
+        double px = map_x(c, c->ch->notes[i].x), py = map_y(c, c->ch->notes[i].y);
+        if (px >= bx - 2 * c->font_pt && px <= bx + bw + 2 * c->font_pt && py >= by && py <= by + bh + 2 * c->font_pt)
+            count += 1000;
+    }
+    return count;
+}
+
+/* The candidate box hiding least; ties keep matplotlib's order (upper
+ * right, upper left, lower left, lower right, then the edge middles and the
+ * centre). */
+static void legend_place(chart_ctx *c, const legend_geom *g, double *bx, double *by, long *covered)
+{
+    double m = 0.6 * c->font_pt;
+    double l = c->ax + m, r = c->ax + c->aw - m - g->w, xc = c->ax + 0.5 * (c->aw - g->w);
+    double t = c->ay + m, b = c->ay + c->ah - m - g->h, yc = c->ay + 0.5 * (c->ah - g->h);
+    double xs[9] = {r, l, l, r, r, l, xc, xc, xc};
+    double ys[9] = {t, t, b, b, yc, yc, t, b, yc};
+    long best = -1;
+    for (int k = 0; k < 9; k++) {
+        long n = points_in_box(c, xs[k], ys[k], g->w, g->h);
+        if (best < 0 || n < best) {
+            best = n;
+            *bx = xs[k];
+            *by = ys[k];
+        }
+    }
+    *covered = best;
+}
+
+static void legend_swatch(cairo_t *cr, gs_line_style st, double x, double y, double len)
+{
+    if (st.width_pt > 0) {
+        cairo_new_path(cr);
+        cairo_move_to(cr, x, y);
+        cairo_line_to(cr, x + len, y);
+        cairo_set_source_rgb(cr, st.color.r, st.color.g, st.color.b);
+        cairo_set_line_width(cr, st.width_pt);
+        set_dash(cr, st.dash, st.width_pt);
+        cairo_stroke(cr);
+    }
+    if (st.marker != GS_MARK_NONE) draw_marker(cr, st, x + 0.5 * len, y);
+}
+
+static void draw_legend(chart_ctx *c)
+{
+    if (c->ch->n_legend == 0) return;
+    legend_geom g = legend_measure(c);
+    double bx = 0, by = 0;
+    long covered = 0;
+    legend_place(c, &g, &bx, &by, &covered);
+    cairo_t *cr = c->cr;
+    cairo_rectangle(cr, bx, by, g.w, g.h);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
+    cairo_set_line_width(cr, 0.5);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+    for (int i = 0; i < c->ch->n_legend; i++) {
+        double yc = by + g.pad + (i + 0.5) * g.row_h;
+        legend_swatch(cr, c->ch->legend[i].style, bx + g.pad, yc, g.swatch);
+        text_draw(c, c->ch->legend[i].markup, 1.0, bx + g.pad + g.swatch + g.gap, yc, 0, 0.5, 0, "legend");
+    }
+    if (c->info) {
+        c->info->has_legend = 1;
+        c->info->legend_x = bx;
+        c->info->legend_y = by;
+        c->info->legend_w = g.w;
+        c->info->legend_h = g.h;
+        c->info->legend_points_covered = covered;
+    }
+}
+
+int gs_chart_draw(const gs_chart *ch, cairo_t *cr, double width, double height, gs_plot_info *info)
+{
+    chart_ctx c;
+    memset(&c, 0, sizeof c);
+    c.ch = ch;
+    c.cr = cr;
+    c.info = info;
+    c.font_pt = ch->font_pt > 0 ? ch->font_pt : 9.0;
+    if (info) memset(info, 0, sizeof *info);
+    cairo_save(cr);
+    int rc = text_begin(&c);
+    if (rc == 0) rc = layout(&c, width, height);
+    if (rc == 0) {
+        cairo_rectangle(cr, 0, 0, width, height);
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        cairo_fill(cr);
+        draw_grid(&c);
+        cairo_save(cr);
+        cairo_rectangle(cr, c.ax, c.ay, c.aw, c.ah);
+        cairo_clip(cr);
+        for (int s = 0; s < ch->n_series; s++) draw_series(&c, &ch->series[s]);
+        cairo_restore(cr);
+        draw_notes(&c);
+        draw_axes(&c);
+        draw_legend(&c);
+        if (info) {
+            info->area_x = c.ax; info->area_y = c.ay; info->area_w = c.aw; info->area_h = c.ah;
+            info->xmin = c.xmin; info->xmax = c.xmax; info->ymin = c.ymin; info->ymax = c.ymax;
+            info->y_down = ch->y_down;
+        }
+    }
+    text_end(&c);
+    cairo_restore(cr);
+    return rc;
+}

@@ -1,0 +1,16 @@
+# plot tests: nice-number ticks, the run-folder readers (CSV, JSON), figure
+# content (SVG/PNG/PDF) and the `glidesim plot` command. Run folders are
+# synthetic (tests/test_plot_fixture.c) with closed-form shapes.
+if(TARGET gs_plot)
+  gs_add_test(test_plot_ticks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_ticks.c LIBS gs_plot)
+  gs_add_test(test_plot_read SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_read.c
+              ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_fixture.c LIBS gs_plot)
+  gs_add_test(test_plot_figure SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_figure.c
+              ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_fixture.c LIBS gs_plot)
+  # The command is linked in directly so the test does not wait for the whole
+  # glidesim executable (simulator, renderer) to build.
+  gs_add_test(test_plot_cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_cli.c
+              ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_fixture.c ${PROJECT_SOURCE_DIR}/app/cmd_plot.c
+              LIBS gs_plot)
+  target_include_directories(test_plot_cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
+endif()
