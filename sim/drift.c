@@ -32,7 +32,13 @@ int gs_drift_make(gs_drift *d, const gs_wave_field *wf, const gs_vehicle *v)
         d->mean_y[i] = a * a * cy;
         d->root_x[i] = a * sqrt(cx);
         d->root_y[i] = a * sqrt(cy);
+        d->sum_mean_x += d->mean_x[i];
+        d->sum_mean_y += d->mean_y[i];
     }
+    d->ratio_y_x = L / B;
+    d->one_direction = 1;
+    for (int i = 1; i < wf->n; i++)
+        if (wf->dir_rad[i] != wf->dir_rad[0]) d->one_direction = 0;
     return 0;
 }
 
@@ -72,9 +78,33 @@ static double axis_force(int n, const double *mean, const double *root, const do
     return (pr * pr + pi * pi) - (nr * nr + ni * ni);
 }
 
+/* Long-crested sea: one direction cosine for all components, so each axis is
+ * dc|dc| times a heading-free sum, and root_y = root_x sqrt(L/B), so the one
+ * sum |sum root_x e^{i phi}|^2 serves both axes. */
+void gs_drift_one_direction(const gs_drift *d, double psi, int mean_only, double abs2_root_sum,
+                            double *fx, double *fy)
+{
+    double sp, cp;
+    gs_sincos(psi, &sp, &cp);
+    double dcx = d->cos_dir[0] * cp + d->sin_dir[0] * sp, dcy = d->sin_dir[0] * cp - d->cos_dir[0] * sp;
+    double sx = mean_only ? d->sum_mean_x : abs2_root_sum;
+    double sy = mean_only ? d->sum_mean_y : abs2_root_sum * d->ratio_y_x;
+    *fx = dcx * fabs(dcx) * sx;
+    *fy = dcy * fabs(dcy) * sy;
+}
+
 void gs_drift_forces(gs_drift *d, const gs_wave_field *wf, double psi, const double *cph,
                      const double *sph, int mean_only, double *fx, double *fy)
 {
+    if (d->one_direction) {
+        double re = 0.0, im = 0.0;
+        for (int i = 0; i < wf->n; i++) {
+            re += d->root_x[i] * cph[i];
+            im += d->root_x[i] * sph[i];
+        }
+        gs_drift_one_direction(d, psi, mean_only, re * re + im * im, fx, fy);
+        return;
+    }
     double sp, cp;
     gs_sincos(psi, &sp, &cp);
     /* cos and sin of (dir_i - psi) by the difference formulas */

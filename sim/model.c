@@ -6,6 +6,7 @@
 
 #include "body.h"
 #include "constants.h"
+#include "float_waves.h"
 #include "foil.h"
 #include "rudder.h"
 
@@ -19,7 +20,8 @@ int gs_model_make(gs_model *m, const gs_sim_desc *desc, const gs_wave_field *wf,
     size_t n = (size_t)(wf->n > 0 ? wf->n : 1);
     m->cos_phi = calloc(n, sizeof(double));
     m->sin_phi = calloc(n, sizeof(double));
-    if (!m->cos_phi || !m->sin_phi || gs_drift_make(&m->drift, wf, &desc->vehicle)) {
+    if (!m->cos_phi || !m->sin_phi || gs_drift_make(&m->drift, wf, &desc->vehicle) ||
+        gs_wave_phasor_make(&m->phasor, wf)) {
         gs_model_free(m);
         return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
     }
@@ -39,6 +41,7 @@ void gs_model_free(gs_model *m)
     free(m->sin_phi);
     gs_rao_table_free(&m->rao);
     gs_drift_free(&m->drift);
+    gs_wave_phasor_free(&m->phasor);
     m->cos_phi = m->sin_phi = NULL;
 }
 
@@ -46,23 +49,11 @@ void gs_model_free(gs_model *m)
 static void float_wave_loads(gs_model *m, double t, const gs_body_state *sf, double tau[4])
 {
     const gs_sim_desc *d = m->desc;
-    if (m->wf->n == 0) return;
-    gs_wave_field_phases(m->wf, sf->north_m, sf->east_m, t, m->cos_phi, m->sin_phi);
-    if (!d->loads.first_order_off) {
-        double f[GS_MODES];
-        gs_rao_forces(&m->rao, m->wf, sf->heading_rad, m->cos_phi, m->sin_phi, f);
-        tau[0] += f[GS_MODE_SURGE];
-        tau[1] += f[GS_MODE_SWAY];
-        tau[2] += f[GS_MODE_HEAVE];
-        tau[3] += f[GS_MODE_YAW];
-    }
-    if (d->loads.drift != GS_DRIFT_OFF) {
-        double fx, fy;
-        gs_drift_forces(&m->drift, m->wf, sf->heading_rad, m->cos_phi, m->sin_phi,
-                        d->loads.drift == GS_DRIFT_MEAN, &fx, &fy);
-        tau[0] += fx;
-        tau[1] += fy;
-    }
+    gs_float_waves_desc fw = {.first_order = !d->loads.first_order_off,
+                              .drift = d->loads.drift != GS_DRIFT_OFF,
+                              .drift_mean_only = d->loads.drift == GS_DRIFT_MEAN};
+    gs_float_waves_add(&fw, m->wf, &m->rao, &m->drift, &m->phasor, sf->north_m, sf->east_m, sf->heading_rad,
+                       t, m->cos_phi, m->sin_phi, tau);
 }
 
 static void add_ned_force(double psi, const double f_ned[3], double tau[4])
@@ -147,6 +138,11 @@ void gs_model_rhs(gs_model *m, double t, const double *y, double *dydt, gs_model
     memcpy(dydt, &dsf, sizeof dsf);
     memcpy(dydt + 8, &dsg, sizeof dsg);
     if (diag) diag->tension_n = uf.tension_n;
+}
+
+void gs_model_begin_step(gs_model *m, double t, const double *y)
+{
+    if (m->wf->n > 0) gs_wave_phasor_move(&m->phasor, m->wf, y[0], y[1], t);
 }
 
 void gs_model_initial_state(const gs_model *m, double heading, double *y)

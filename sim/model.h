@@ -10,6 +10,7 @@
 #include "rao.h"
 #include "sim.h"
 #include "umbilical.h"
+#include "wave_phasor.h"
 
 #define GS_STATE_DIM 16
 
@@ -21,6 +22,7 @@ typedef struct gs_model {
     gs_umbilical umbilical;
     double rudder_rad;          /* input, held over the step */
     double sf_rest_down_m;      /* the float's unloaded floating position (0) */
+    gs_wave_phasor phasor;      /* the components' phasors near the float */
     double *cos_phi, *sin_phi;  /* scratch, wf->n */
 } gs_model;
 
@@ -35,6 +37,9 @@ void gs_model_free(gs_model *m);
 
 /* f(t, y); diag may be NULL. */
 void gs_model_rhs(gs_model *m, double t_s, const double *y, double *dydt, gs_model_diag *diag);
+
+/* Call before each step: moves the float's phasor reference to the state y at t. */
+void gs_model_begin_step(gs_model *m, double t_s, const double *y);
 
 /* The still-water equilibrium: float at its loaded draft, glider hanging
  * l_um + W/k below, both at rest on the given heading. */

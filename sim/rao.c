@@ -124,7 +124,7 @@ static double dot_re(int n, const double *R, const double *I, const double *c, c
 }
 
 /* Position of relative heading beta in the table: rows h0, h1 and weight w1. */
-static void head_weights(const gs_rao_table *t, double beta, int *h0, int *h1, double *w1)
+void gs_rao_head_weights(const gs_rao_table *t, double beta, int *h0, int *h1, double *w1)
 {
     double u = beta / t->d_head_rad;
     u -= t->n_head * floor(u / t->n_head);      /* [0, n_head) */
@@ -143,7 +143,7 @@ void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi,
         /* long-crested sea: one pair of rows for all components */
         int h0, h1;
         double w1;
-        head_weights(t, wf->dir_rad[0] - psi, &h0, &h1, &w1);
+        gs_rao_head_weights(t, wf->dir_rad[0] - psi, &h0, &h1, &w1);
         for (int m = 0; m < GS_MODES; m++) {
             double f0 = dot_re(n, t->re + idx(t, h0, m, 0), t->im + idx(t, h0, m, 0), cph, sph);
             double f1 = dot_re(n, t->re + idx(t, h1, m, 0), t->im + idx(t, h1, m, 0), cph, sph);
@@ -156,7 +156,7 @@ void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi,
     for (int i = 0; i < n; i++) {
         int h0, h1;
         double w1;
-        head_weights(t, wf->dir_rad[i] - psi, &h0, &h1, &w1);
+        gs_rao_head_weights(t, wf->dir_rad[i] - psi, &h0, &h1, &w1);
         double w0 = 1.0 - w1;
         for (int m = 0; m < GS_MODES; m++) {
             double re = w0 * t->re[idx(t, h0, m, i)] + w1 * t->re[idx(t, h1, m, i)];
@@ -166,6 +166,9 @@ void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi,
     }
     for (int m = 0; m < GS_MODES; m++) f[m] = (acc[m][0] + acc[m][1]) + (acc[m][2] + acc[m][3]);
 }
+
+const double *gs_rao_row_re(const gs_rao_table *t, int head, int mode) { return t->re + idx(t, head, mode, 0); }
+const double *gs_rao_row_im(const gs_rao_table *t, int head, int mode) { return t->im + idx(t, head, mode, 0); }
 
 /* Scales the table by the component amplitudes (the sums then need only the
  * phases) and notes whether the sea is long-crested. */

@@ -45,4 +45,10 @@ void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction,
 void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi_rad,
                    const double *cos_phi, const double *sin_phi, double f[GS_MODES]);
 
+/* Table row access for fused sums (float_waves.c): the rows bracketing a
+ * relative heading, and pointers to one row's a_i H values. */
+void gs_rao_head_weights(const gs_rao_table *t, double beta_rad, int *h0, int *h1, double *w1);
+const double *gs_rao_row_re(const gs_rao_table *t, int head, int mode);
+const double *gs_rao_row_im(const gs_rao_table *t, int head, int mode);
+
 #endif

@@ -159,6 +159,7 @@ int gs_sim_step(gs_sim *s, gs_error *err)
     s->stats.rudder_abs_change_sum_rad += fabs(rudder - s->prev_rudder_rad);
     s->prev_rudder_rad = rudder;
     s->model.rudder_rad = rudder;
+    gs_model_begin_step(&s->model, t, s->y);
     gs_rk4_step(GS_STATE_DIM, t, dt, s->y, rhs_adapter, &s->model);
     s->step++;
     if (check_state(s, err)) return -1;

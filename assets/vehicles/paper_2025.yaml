@@ -40,11 +40,11 @@ glider:                         # submerged glider (SG)
   wet_weight_n: 239             # printed "kg" in Table 2; read as newtons
   foil_count: 12                # six pairs
   foil_area_m2: 0.113           # per foil
-  foil_stop_deg: 24             # not in the paper; to be calibrated
+  foil_stop_deg: 29             # not in the paper; calibrated at condition A (docs/model.md)
   foil_polar_file: ../polars/naca0012_sheldahl_klimas.csv
   rudder_area_m2: 0.035
   rudder_arm_m: 0.9
-  rudder_lift_slope_per_rad: 6.0  # not in the paper; to be calibrated
+  rudder_lift_slope_per_rad: 7.8  # not in the paper; calibrated at condition A
   rudder_cd0: 0.02
   rudder_cd_k: 0.05
 

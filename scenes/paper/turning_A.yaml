@@ -14,7 +14,7 @@ sea:
   hs_m: 0.5
   peak_frequency_rad_s: 1.0
   gamma: 3.3
-  direction_deg: 0              # waves travel toward north
+  direction_deg: 180            # waves travel toward south: head seas at heading 0 (docs/model.md)
   components: 128
 
 control:
