@@ -61,7 +61,7 @@ static void test_scene_json_roundtrip(void **state)
                                   "assert d[\"render\"][\"width\"] == 640\n"
                                   "assert d[\"render\"][\"height\"] == 720\n"
                                   "assert d[\"vehicle\"][\"float\"][\"mass_kg\"] == 60\n"
-                                  "assert d[\"vehicle\"][\"glider\"][\"foil_stop_deg\"] == 24\n"),
+                                  "assert d[\"vehicle\"][\"glider\"][\"rudder_area_m2\"] == 0.035\n"),
                      0);
 }
 

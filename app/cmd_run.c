@@ -1,0 +1,139 @@
+/* cmd_run: `glidesim run SCENE`: load and check the scene, simulate it, and
+ * write DIR/timeseries.csv and DIR/summary.json. Order matters for the
+ * promises in the help text: nothing is created before the scene is valid,
+ * and the two outputs appear only once both are completely written. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../scene/scene.h"
+#include "../sim/metrics.h"
+#include "../sim/sim.h"
+#include "atomic_file.h"
+#include "cli_common.h"
+#include "commands.h"
+#include "output_csv.h"
+#include "output_summary.h"
+#include "progress.h"
+
+static const gs_cli_desc RUN_CLI = {
+    .command = "run",
+    .summary = "Simulates SCENE (a scene .yaml, see docs/scenes.md) and writes\n"
+               "DIR/timeseries.csv (one row per output sample) and DIR/summary.json\n"
+               "(the resolved scene, Hs, per-phase and heading statistics, tension).",
+    .details = "Nothing is written when the scene is invalid. Outputs are written to temporary\n"
+               "names and renamed when complete, so an existing timeseries.csv is either the\n"
+               "old or the new one. A run that diverges prints the time and the quantity and\n"
+               "exits 1 without writing outputs. Same scene and seed: identical bytes.",
+};
+
+static int on_progress(void *user, double t_s, double duration_s)
+{
+    (void)duration_s;
+    gs_progress_update((gs_progress *)user, t_s);
+    return 0;
+}
+
+typedef struct run_outputs {
+    gs_atomic_file csv, summary;
+} run_outputs;
+
+static int write_outputs(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
+                         gs_error *err)
+{
+    char path[1100];
+    run_outputs o;
+    memset(&o, 0, sizeof o);
+    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
+    if (gs_atomic_open(&o.csv, path, err)) return -1;
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    if (gs_atomic_open(&o.summary, path, err)) {
+        gs_atomic_abort(&o.csv);
+        return -1;
+    }
+    if (gs_output_csv_write(o.csv.f, rec)) {
+        gs_error_set(err, GS_ERR_IO, o.csv.path, 0, NULL, "write error");
+        goto fail;
+    }
+    if (gs_output_summary_write(o.summary.f, sc, m, rec->n)) {
+        gs_error_set(err, GS_ERR_IO, o.summary.path, 0, NULL, "write error");
+        goto fail;
+    }
+    if (gs_atomic_commit(&o.csv, err)) goto fail;
+    if (gs_atomic_commit(&o.summary, err)) {
+        unlink(o.csv.path);  /* a CSV without its summary would look like a finished run */
+        goto fail;
+    }
+    return 0;
+fail:
+    gs_atomic_abort(&o.csv);
+    gs_atomic_abort(&o.summary);
+    return -1;
+}
+
+static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
+{
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_sim *sim = gs_sim_make(&sc->sim, &err);
+    if (!sim) {
+        gs_cli_print_error(&err);
+        return gs_cli_exit_status(&err);
+    }
+    char label[200];
+    snprintf(label, sizeof label, "run %s", sc->name);
+    gs_progress_desc pd = {.label = label, .unit = "s", .total = sc->sim.duration_s, .quiet = cli->quiet};
+    gs_progress prog = gs_progress_make(&pd);
+    gs_record rec;
+    gs_record_init(&rec);
+    int status = 0;
+    if (gs_sim_run(sim, &rec, on_progress, &prog, &err)) {
+        gs_progress_finish(&prog, 0);
+        gs_cli_print_error(&err);
+        status = err.kind == GS_ERR_INPUT ? 2 : 1;
+    } else {
+        gs_progress_finish(&prog, 1);
+        gs_metrics m;
+        gs_metrics_compute(&rec, gs_sim_get_desc(sim), &m);
+        if (write_outputs(dir, sc, &rec, &m, &err)) {
+            gs_cli_print_error(&err);
+            status = 1;
+        } else if (!cli->quiet) {
+            fprintf(stderr, "glidesim: wrote %s/timeseries.csv (%zu rows) and %s/summary.json\n", dir, rec.n,
+                    dir);
+        }
+    }
+    gs_record_free(&rec);
+    gs_sim_free(sim);
+    return status;
+}
+
+int gs_cmd_run(int argc, char **argv)
+{
+    gs_cli cli;
+    int rc = gs_cli_parse(&cli, &RUN_CLI, argc, argv);
+    if (rc == GS_CLI_DONE) return 0;
+    if (rc != GS_CLI_OK) return 2;
+
+    gs_scene sc;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    if (gs_scene_load(&sc, cli.scene_path, cli.sets, cli.nsets, &err)) {
+        gs_cli_print_error(&err);
+        gs_cli_free(&cli);
+        return 2;
+    }
+    char dir[1024];
+    gs_cli_output_dir(&cli, sc.name, dir, sizeof dir);
+    int status;
+    if (gs_make_dirs(dir, &err)) {
+        gs_cli_print_error(&err);
+        status = 1;
+    } else {
+        status = simulate(&cli, &sc, dir);
+    }
+    gs_scene_free(&sc);
+    gs_cli_free(&cli);
+    return status;
+}

@@ -1,0 +1,11 @@
+# Tests of the glidesim front end (app/): option parsing, atomic outputs,
+# CSV and progress formatting as units, and `glidesim run` as a subprocess
+# ($GLIDESIM) on short scenes.
+set(GS_APP_UNIT_SOURCES
+    ${PROJECT_SOURCE_DIR}/app/cli_common.c ${PROJECT_SOURCE_DIR}/app/atomic_file.c
+    ${PROJECT_SOURCE_DIR}/app/output_csv.c ${PROJECT_SOURCE_DIR}/app/progress.c)
+gs_add_test(test_cli_units SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_units.c ${GS_APP_UNIT_SOURCES}
+            LIBS gs_sim)
+gs_add_test(test_cli_run SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_run.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
+            LIBS gs_sim)
+add_dependencies(test_cli_run glidesim)

@@ -1,0 +1,283 @@
+/* test_cli_run: `glidesim run` as a user runs it. A short turning_B gives
+ * exit 0, the exact CSV header, duration/output_period + 1 rows, the
+ * scheduled rudder in every row and a valid summary.json; the same seed
+ * gives byte-identical files and another seed different ones; bad input
+ * exits 2 with file:line: key: message and creates nothing; a diverging run
+ * exits 1 and leaves no outputs. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <cmocka.h>
+
+#include "cli_test_util.h"
+
+/* Written out here, not taken from app/output_csv.c: it is the interface. */
+static const char HEADER[] =
+    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
+    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
+    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
+    "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
+
+static void expect_status(const cli_result *r, int status)
+{
+    if (r->status != status)
+        fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
+}
+
+static void expect_stderr(const cli_result *r, const char *text)
+{
+    if (!strstr(r->err, text)) fail_msg("stderr lacks '%s':\n%s", text, r->err);
+}
+
+static char *read_in(const char *dir, const char *name, size_t *len)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    char *s = cli_read_file(path, len);
+    if (!s) fail_msg("cannot read %s", path);
+    return s;
+}
+
+/* Runs a short turning_B into dir with extra --set arguments. */
+static cli_result run_short(const char *dir, const char *extra_set)
+{
+    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=20", "-o", dir, "--quiet",
+                          extra_set ? "--set" : NULL, extra_set, NULL};
+    return cli_run(NULL, args);
+}
+
+static int python_check(const char *json_path, const char *asserts)
+{
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "python3 -c 'import json,sys\nd=json.load(open(sys.argv[1]))\n%s' '%s'", asserts,
+             json_path);
+    return system(cmd);
+}
+
+static void test_run_short_scene(void **state)
+{
+    (void)state;
+    char dir[1024];
+    cli_fresh_dir("short", dir, sizeof dir);
+    cli_result r = run_short(dir, NULL);
+    expect_status(&r, 0);
+    assert_string_equal(r.err, "");          /* --quiet */
+    cli_result_free(&r);
+    assert_int_equal(cli_dir_count(dir), 2);  /* no temporary files left behind */
+
+    char *csv = read_in(dir, "timeseries.csv", NULL);
+    size_t hlen = strlen(HEADER);
+    assert_true(!strncmp(csv, HEADER, hlen) && csv[hlen] == '\n');
+    /* 20 s at the default 10 Hz, both ends included: 201 rows. */
+    int rows = 0;
+    double last_t = -1;
+    for (char *line = strchr(csv, '\n') + 1; *line; line = strchr(line, '\n') + 1) {
+        rows++;
+        int commas = 0;
+        char *end = strchr(line, '\n');
+        assert_non_null(end);
+        for (char *p = line; p < end; p++) commas += *p == ',';
+        assert_int_equal(commas, 24);
+        double t = strtod(line, NULL);
+        assert_true(fabs(t - 0.1 * (rows - 1)) < 1e-9);
+        last_t = t;
+        /* Column 18 is rudder_deg: the schedule holds +20 until t = 100 s. */
+        char *p = line;
+        for (int c = 0; c < 17; c++) p = strchr(p, ',') + 1;
+        assert_true(strtod(p, NULL) == 20.0);
+        /* No heading control: the last column is nan. */
+        assert_true(end - line > 4 && !strncmp(end - 4, ",nan", 4));
+    }
+    assert_int_equal(rows, 201);
+    assert_true(last_t == 20.0);
+    free(csv);
+
+    char json[1200];
+    snprintf(json, sizeof json, "%s/summary.json", dir);
+    assert_int_equal(python_check(json, "assert d[\"program\"] == \"glidesim\"\n"
+                                        "assert d[\"seed\"] == 1\n"
+                                        "assert d[\"hs_target_m\"] == 1.25\n"
+                                        "assert 0.5 < d[\"hs_realised_m\"] < 2.5\n"
+                                        "assert d[\"scene\"][\"sim\"][\"duration_s\"] == 20\n"
+                                        "assert d[\"scene\"][\"control\"][\"schedule\"] == [[0, 20], [100, -50]]\n"
+                                        "assert len(d[\"phases\"]) == 1 and d[\"phases\"][0][\"rudder_deg\"] == 20\n"
+                                        "assert set(d[\"phases\"][0][\"sg\"]) == {\"u_mean_m_s\", \"u_std_m_s\", "
+                                        "\"v_mean_m_s\", \"v_std_m_s\", \"r_mean_deg_s\", \"r_std_deg_s\"}\n"
+                                        "assert d[\"heading\"] is None\n"
+                                        "u = d[\"umbilical\"]\n"
+                                        "assert u[\"tension_max_n\"] >= u[\"tension_mean_n\"] >= 0\n"
+                                        "assert 0 <= u[\"slack_fraction\"] <= 1\n"
+                                        "assert \"sg_speed_mean_m_s\" in d and \"sf_speed_mean_m_s\" in d\n"),
+                     0);
+}
+
+static void test_same_seed_same_bytes(void **state)
+{
+    (void)state;
+    char a[1024], b[1024], c[1024];
+    cli_fresh_dir("seed_a", a, sizeof a);
+    cli_fresh_dir("seed_b", b, sizeof b);
+    cli_fresh_dir("seed_c", c, sizeof c);
+    cli_result r = run_short(a, NULL);
+    expect_status(&r, 0);
+    cli_result_free(&r);
+    r = run_short(b, NULL);
+    expect_status(&r, 0);
+    cli_result_free(&r);
+    r = run_short(c, "sim.seed=2");
+    expect_status(&r, 0);
+    cli_result_free(&r);
+    size_t la, lb, lc;
+    char *csv_a = read_in(a, "timeseries.csv", &la), *csv_b = read_in(b, "timeseries.csv", &lb);
+    char *csv_c = read_in(c, "timeseries.csv", &lc);
+    assert_true(la == lb && !memcmp(csv_a, csv_b, la));
+    assert_false(la == lc && !memcmp(csv_a, csv_c, la));
+    char *js_a = read_in(a, "summary.json", &la), *js_b = read_in(b, "summary.json", &lb);
+    /* The summaries name their own folder nowhere, so they match too. */
+    assert_true(la == lb && !memcmp(js_a, js_b, la));
+    free(csv_a), free(csv_b), free(csv_c), free(js_a), free(js_b);
+}
+
+static void test_default_output_dir(void **state)
+{
+    (void)state;
+    char cwd[1024], dir[1024], scene[1200], csv[1300];
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    cli_fresh_dir("default_dir", dir, sizeof dir);
+    snprintf(scene, sizeof scene, "%s/scenes/paper/turning_B.yaml", cwd);
+    const char *args[] = {"run", scene, "--set", "sim.duration_s=1", "-q", NULL};
+    cli_result r = cli_run(dir, args);
+    expect_status(&r, 0);
+    cli_result_free(&r);
+    snprintf(csv, sizeof csv, "%s/out/turning_B/timeseries.csv", dir);
+    assert_true(cli_path_exists(csv));
+}
+
+static void test_bad_scene_creates_nothing(void **state)
+{
+    (void)state;
+    char dir[1024], scene[1100], out[1100];
+    cli_fresh_dir("bad", dir, sizeof dir);
+    snprintf(scene, sizeof scene, "%s/bad.yaml", dir);
+    FILE *f = fopen(scene, "wb");
+    assert_non_null(f);
+    fputs("sim:\n  duration_s: 10\nsea:\n  hs_m: -1\n  peak_period_s: 7\n", f);
+    fclose(f);
+    snprintf(out, sizeof out, "%s/out", dir);
+
+    const char *bad_file[] = {"run", scene, "-o", out, NULL};
+    cli_result r = cli_run(NULL, bad_file);
+    expect_status(&r, 2);
+    expect_stderr(&r, "glidesim: ");
+    expect_stderr(&r, "bad.yaml:4: sea.hs_m: must be in [0, 20], got -1");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+
+    const char *bad_set[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sea.hs_mm=1", "-o", out, NULL};
+    r = cli_run(NULL, bad_set);
+    expect_status(&r, 2);
+    expect_stderr(&r, "glidesim: --set: sea.hs_mm: unknown key (did you mean sea.hs_m?)");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+
+    const char *missing[] = {"run", "no/such/scene.yaml", "-o", out, NULL};
+    r = cli_run(NULL, missing);
+    expect_status(&r, 2);
+    expect_stderr(&r, "no/such/scene.yaml: cannot read");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+
+    const char *bad_option[] = {"run", "scenes/paper/turning_B.yaml", "--frobnicate", "-o", out, NULL};
+    r = cli_run(NULL, bad_option);
+    expect_status(&r, 2);
+    expect_stderr(&r, "unknown option '--frobnicate'");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+}
+
+static void test_divergence_writes_nothing(void **state)
+{
+    (void)state;
+    char dir[1024];
+    cli_fresh_dir("diverge", dir, sizeof dir);
+    /* The umbilical spring (5e5 N/m on ~100 kg, omega ~ 70 rad/s) puts
+     * omega*dt = 7 at dt = 0.1 s, beyond RK4's stability limit of ~2.8. */
+    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=5", "--set", "sim.dt_s=0.1",
+                          "-o", dir, "-q", NULL};
+    cli_result r = cli_run(NULL, args);
+    expect_status(&r, 1);
+    expect_stderr(&r, "diverged");
+    cli_result_free(&r);
+    assert_int_equal(cli_dir_count(dir), 0);
+}
+
+static void test_replaces_old_outputs(void **state)
+{
+    (void)state;
+    char dir[1024], path[1100];
+    cli_fresh_dir("replace", dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs("old\n", f);
+    fclose(f);
+    cli_result r = run_short(dir, "sim.duration_s=1");
+    expect_status(&r, 0);
+    cli_result_free(&r);
+    char *csv = read_in(dir, "timeseries.csv", NULL);
+    assert_true(!strncmp(csv, "t_s,", 4));
+    free(csv);
+    assert_int_equal(cli_dir_count(dir), 2);
+}
+
+static void test_version_and_help(void **state)
+{
+    (void)state;
+    const char *version[] = {"--version", NULL};
+    cli_result r = cli_run(NULL, version);
+    expect_status(&r, 0);
+    assert_string_equal(r.out, "glidesim " GLIDESIM_VERSION "\n");
+    cli_result_free(&r);
+
+    const char *help[] = {"--help", NULL};
+    r = cli_run(NULL, help);
+    expect_status(&r, 0);
+    assert_non_null(strstr(r.out, "  run "));
+    cli_result_free(&r);
+
+    const char *run_help[] = {"run", "--help", NULL};
+    r = cli_run(NULL, run_help);
+    expect_status(&r, 0);
+    assert_non_null(strstr(r.out, "usage: glidesim run SCENE"));
+    assert_non_null(strstr(r.out, "--set KEY.PATH=VALUE"));
+    assert_non_null(strstr(r.out, "-o, --output DIR"));
+    assert_non_null(strstr(r.out, "--quiet"));
+    cli_result_free(&r);
+
+    const char *nothing[] = {"run", NULL};
+    r = cli_run(NULL, nothing);
+    expect_status(&r, 2);
+    expect_stderr(&r, "missing SCENE");
+    cli_result_free(&r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_run_short_scene),
+        cmocka_unit_test(test_same_seed_same_bytes),
+        cmocka_unit_test(test_default_output_dir),
+        cmocka_unit_test(test_bad_scene_creates_nothing),
+        cmocka_unit_test(test_divergence_writes_nothing),
+        cmocka_unit_test(test_replaces_old_outputs),
+        cmocka_unit_test(test_version_and_help),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
