@@ -7,9 +7,11 @@
 
 static const gs_command COMMANDS[] = {
     {"run", "simulate a scene and write timeseries.csv and summary.json", gs_cmd_run},
+    {"render", "simulate a scene and render it headlessly to MP4 and PNG frames", gs_cmd_render},
     {"plot", "draw a journal-style figure (PNG/SVG/PDF) from run folders", gs_cmd_plot},
     {"hash", "exact (decoded pixels) and perceptual hashes of PNG images", gs_cmd_hash},
     {"compare", "compare two PNG frames pixel by pixel; write a diff image", gs_cmd_compare},
+    {"golden", "check rendered frames against tests/golden baselines (--update remakes them)", gs_cmd_golden},
 };
 static const int N_COMMANDS = (int)(sizeof COMMANDS / sizeof COMMANDS[0]);
 
