@@ -8,11 +8,13 @@ find_package(Threads REQUIRED)
 file(GLOB GS_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 file(GLOB GS_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/models/*.obj)
 set(GS_EMBED_C ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.c)
+# a ';' list would be split into separate shell commands: pass it '|'-joined
+string(REPLACE ";" "|" GS_EMBED_FILES "${GS_SHADERS};${GS_MODELS}")
 add_custom_command(OUTPUT ${GS_EMBED_C}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${GS_EMBED_C} "-DFILES=${GS_SHADERS};${GS_MODELS}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${GS_EMBED_C} "-DFILES=${GS_EMBED_FILES}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   DEPENDS ${GS_SHADERS} ${GS_MODELS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding shaders and models")
+  COMMENT "Embedding shaders and models" VERBATIM)
 
 file(GLOB GS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 add_library(gs_render STATIC ${GS_RENDER_SOURCES} ${GS_EMBED_C})

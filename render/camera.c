@@ -38,8 +38,8 @@ void gs_ned_to_gl(double n, double e, double d, double out[3])
 static void kind_defaults(gs_camera_kind k, double *dist, double *elev, double *azim, double *fov)
 {
     switch (k) {
-    case GS_CAMERA_SIDE: *dist = 24; *elev = 8; *azim = 90; *fov = 38; break;
-    case GS_CAMERA_TOP: *dist = 45; *elev = 89.9; *azim = 180; *fov = 50; break;
+    case GS_CAMERA_SIDE: *dist = 24; *elev = 12; *azim = 90; *fov = 38; break;
+    case GS_CAMERA_TOP: *dist = 30; *elev = 89.9; *azim = 180; *fov = 50; break;
     case GS_CAMERA_UNDERWATER: *dist = 13; *elev = -28; *azim = 125; *fov = 55; break;
     default: *dist = 17; *elev = 22; *azim = 150; *fov = 45; break;
     }

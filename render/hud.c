@@ -106,8 +106,8 @@ gs_hud *gs_hud_make(const gs_hud_desc *desc)
     pango_font_description_set_absolute_size(h->font, h->px * PANGO_SCALE);
     h->font_small = pango_font_description_from_string("DejaVu Sans");
     pango_font_description_set_absolute_size(h->font_small, h->px * 0.8 * PANGO_SCALE);
-    h->info_w = (int)(h->px * 17.5);
-    h->info_h = (int)(h->px * (h->title[0] ? 10.3 : 8.8));
+    h->info_w = (int)(h->px * 24);
+    h->info_h = (int)(h->px * 12);
     h->bar_w = (int)(h->px * 5.2);
     h->bar_h = (int)(desc->height * 0.5);
     h->info = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, h->info_w, h->info_h);
@@ -140,9 +140,6 @@ static void draw_info(gs_hud *h, const gs_sample *s)
     cairo_paint(cr);
     cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
     double px = h->px;
-    cairo_set_source_rgba(cr, 0.02, 0.05, 0.08, 0.55);
-    rounded_rect(cr, 0, 0, h->info_w, h->info_h, px * 0.4);
-    cairo_fill(cr);
     char buf[1024], sea[96], head[128];
     if (h->desc.hs_m > 0)
         snprintf(sea, sizeof sea, "H<sub>s</sub> %.2f m, T<sub>p</sub> %.1f s", h->desc.hs_m, h->desc.tp_s);
@@ -162,9 +159,16 @@ static void draw_info(gs_hud *h, const gs_sample *s)
                      sg_speed, head, s->rudder_rad / GS_DEG, s->foil_pitch_rad / GS_DEG,
                      s->tension_n, slack);
     (void)n;
-    cairo_set_source_rgb(cr, 1, 1, 1);
     PangoLayout *l = layout_for(cr, h->font, buf);
     pango_layout_set_spacing(l, (int)(px * 0.25 * PANGO_SCALE));
+    int tw, th;
+    pango_layout_get_pixel_size(l, &tw, &th);
+    /* the panel fits the text (the surface is allocated generously) */
+    cairo_set_source_rgba(cr, 0.02, 0.05, 0.08, 0.55);
+    rounded_rect(cr, 0, 0, tw + px * 1.2 < h->info_w ? tw + px * 1.2 : h->info_w,
+                 th + px * 0.9 < h->info_h ? th + px * 0.9 : h->info_h, px * 0.4);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_move_to(cr, px * 0.6, px * 0.45);
     pango_cairo_show_layout(cr, l);
     g_object_unref(l);

@@ -202,7 +202,12 @@ static int pose_bodies(gs_renderer *r, const gs_wave_field *wf, const gs_sample 
     double pos[3], fwd[3], up[3], flat_up[3] = {0, 1, 0};
     mat4 m, part;
     int n = 0;
-    gs_ned_to_gl(s->sf.north_m, s->sf.east_m, s->sf.down_m, pos);
+    /* the model's float position is its displacement from the unloaded
+     * floating position; the hull's origin is its keel, one unloaded draft
+     * (m / rho A_wp) below that */
+    const gs_float_params *fp = &r->vehicle.sf;
+    double keel = fp->waterplane_area_m2 > 0 ? fp->body.mass_kg / (GS_RHO_KG_M3 * fp->waterplane_area_m2) : 0.05;
+    gs_ned_to_gl(s->sf.north_m, s->sf.east_m, s->sf.down_m + keel, pos);
     heading_fwd(s->sf.heading_rad, fwd);
     float_up(wf, s, up);
     body_matrix(pos, eye, fwd, up, m);

@@ -74,11 +74,11 @@ int gs_sea_mesh_make(gs_sea_mesh *m, const gs_sea_mesh_desc *desc)
     memset(m, 0, sizeof *m);
     m->desc = *desc;
     if (m->desc.nodes <= 0)
-        m->desc.nodes = 241;
+        m->desc.nodes = 181;
     if (m->desc.nodes % 2 == 0)
         m->desc.nodes++;
     if (m->desc.spacing_min_m <= 0)
-        m->desc.spacing_min_m = 0.2;
+        m->desc.spacing_min_m = 0.25;
     if (m->desc.extent_m <= 0)
         m->desc.extent_m = 2500.0;
     if (m->desc.threads <= 0)

@@ -22,8 +22,8 @@
 #include "../sim/wave_field.h"
 
 typedef struct gs_sea_mesh_desc {
-    int nodes;              /* per axis, odd; 0 -> 241 */
-    double spacing_min_m;   /* node spacing at the centre; 0 -> 0.2 */
+    int nodes;              /* per axis, odd; 0 -> 181 */
+    double spacing_min_m;   /* node spacing at the centre; 0 -> 0.25 */
     double extent_m;        /* half width of the grid; 0 -> 2500 */
     int threads;            /* 0 -> 2 */
 } gs_sea_mesh_desc;

@@ -8,11 +8,11 @@ uniform vec3 u_sun_dir;     // unit vector toward the sun
 uniform float u_cam_height; // world height of the camera above still water, m
 uniform int u_under;        // 1 when the camera is below the still-water level
 
-const vec3 SKY_ZENITH = vec3(0.23, 0.45, 0.76);
+const vec3 SKY_ZENITH = vec3(0.30, 0.52, 0.80);
 const vec3 SKY_HAZE = vec3(0.76, 0.84, 0.91);
-const vec3 WATER_DEEP = vec3(0.015, 0.10, 0.16);
-const vec3 WATER_SCATTER = vec3(0.04, 0.24, 0.30);
-const float WATER_SIGMA = 0.065;  // 1/m, underwater visibility about 15 m
+const vec3 WATER_DEEP = vec3(0.02, 0.13, 0.20);
+const vec3 WATER_SCATTER = vec3(0.05, 0.30, 0.36);
+const float WATER_SIGMA = 0.035;  // 1/m: clear ocean water, glider visible at 7 m depth
 
 vec3 sky_colour(vec3 d)
 {

@@ -19,7 +19,7 @@ void main()
     if (u_dash_m > 0.0 && mod(v_arc, 2.0 * u_dash_m) > u_dash_m)
         base = u_color2;
     float depth = max(-(v_rel.y + u_cam_height), 0.0);
-    float sun_att = exp(-0.12 * depth);
+    float sun_att = exp(-0.06 * depth);
     float diff = max(dot(n, u_sun_dir), 0.0) * sun_att;
     float amb = 0.35 + 0.25 * n.y;
     vec3 h = normalize(u_sun_dir + v);

@@ -16,10 +16,14 @@ vec4 from_above(vec3 n, vec3 v, float dist)
     r.y = abs(r.y);
     vec3 refl = sky_colour(r);
     float sun = max(dot(n, u_sun_dir), 0.0);
-    vec3 body = WATER_SCATTER * (0.45 + 0.55 * sun) + vec3(0.0, 0.05, 0.04) * max(v_rel.y + u_cam_height, 0.0);
+    // light scattered back out of the water: brighter on slopes facing the
+    // sun and on crests, which is what makes the swell readable
+    float crest = clamp(v_rel.y + u_cam_height, -1.0, 1.5);
+    vec3 body = WATER_SCATTER * (0.30 + 0.85 * sun) * (1.0 + 0.25 * crest);
     // clarity: how much of what is under the surface shows through
-    float clarity = 0.78 * exp(-dist / 90.0);
-    vec3 rgb = fres * refl + (1.0 - fres) * (1.0 - clarity) * body;
+    float clarity = 0.85 * exp(-dist / 70.0);
+    vec3 glint = vec3(1.0, 0.95, 0.85) * pow(max(dot(r, u_sun_dir), 0.0), 300.0) * 2.5;
+    vec3 rgb = fres * (refl + glint) + (1.0 - fres) * (1.0 - clarity) * body;
     float a = 1.0 - (1.0 - fres) * clarity;
     float t_air = air_transmittance(dist);
     rgb = rgb * t_air + SKY_HAZE * (1.0 - t_air) * a;

@@ -1,0 +1,214 @@
+/* cmd_render: `glidesim render SCENE`: simulate the scene and render it
+ * headlessly to DIR/<scene>.mp4 and, on request, DIR/frames/frame_NNNNNN.png,
+ * plus the run outputs (timeseries.csv, summary.json) exactly as `glidesim
+ * run` writes them. Everything that can be checked before the long part is
+ * checked first (scene, size, camera, output folder), so bad input fails at
+ * once with exit status 2 and nothing written. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "../render/render_run.h"
+#include "../scene/scene.h"
+#include "../sim/metrics.h"
+#include "atomic_file.h"
+#include "cli_common.h"
+#include "commands.h"
+#include "output_csv.h"
+#include "output_summary.h"
+#include "progress.h"
+
+static const char *opt_png_every, *opt_backend, *opt_video;
+static int opt_png, opt_no_video;
+
+static const gs_cli_option RENDER_OPTIONS[] = {
+    {"--png", NULL, "write every frame as DIR/frames/frame_NNNNNN.png", NULL, &opt_png},
+    {"--png-every", "K", "write every K-th frame as a PNG (render.png_every)", &opt_png_every, NULL},
+    {"--no-video", NULL, "no MP4 (render.video: false)", NULL, &opt_no_video},
+    {"--video", "FILE", "MP4 file name inside DIR (render.video_file)", &opt_video, NULL},
+    {"--backend", "NAME", "OpenGL context: osmesa (default) or egl (render.backend)", &opt_backend, NULL},
+    {NULL, NULL, NULL, NULL, NULL}};
+
+static const gs_cli_desc RENDER_CLI = {
+    .command = "render",
+    .summary = "Simulates SCENE and renders it headlessly (no display, no GPU needed) to\n"
+               "DIR/<scene name>.mp4 (H.264, yuv420p), optional PNG frames, and the run\n"
+               "outputs DIR/timeseries.csv and DIR/summary.json (as `glidesim run`).",
+    .details = "Frame size, rate and camera come from the scene's render: section, e.g.\n"
+               "  --set render.width=1920 --set render.height=1080 --set render.fps=30\n"
+               "  --set render.camera=side     (follow | side | top | underwater)\n"
+               "Frames are sampled from the simulation at the video rate; same scene and seed\n"
+               "give bit-identical frames. See docs/render.md.",
+    .options = RENDER_OPTIONS,
+};
+
+static void on_frame(void *user, long done, long total)
+{
+    (void)total;
+    gs_progress_update((gs_progress *)user, (double)done);
+}
+
+static int write_run_outputs(const char *dir, const gs_scene *sc, const gs_record *rec, gs_error *err)
+{
+    gs_metrics m;
+    gs_metrics_compute(rec, &sc->sim, &m);
+    char path[1100];
+    gs_atomic_file csv, sum;
+    memset(&csv, 0, sizeof csv);
+    memset(&sum, 0, sizeof sum);
+    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
+    if (gs_atomic_open(&csv, path, err))
+        return -1;
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    if (gs_atomic_open(&sum, path, err)) {
+        gs_atomic_abort(&csv);
+        return -1;
+    }
+    int rc = 0;
+    if (gs_output_csv_write(csv.f, rec))
+        rc = gs_error_set(err, GS_ERR_IO, csv.path, 0, NULL, "write error");
+    else if (gs_output_summary_write(sum.f, sc, &m, rec->n))
+        rc = gs_error_set(err, GS_ERR_IO, sum.path, 0, NULL, "write error");
+    else if (gs_atomic_commit(&csv, err))
+        rc = -1;
+    else if (gs_atomic_commit(&sum, err)) {
+        unlink(csv.path);
+        rc = -1;
+    }
+    if (rc) {
+        gs_atomic_abort(&csv);
+        gs_atomic_abort(&sum);
+    }
+    return rc;
+}
+
+/* The output folder must exist (or be creatable) and be writable before
+ * minutes of rendering start. */
+static int check_output_dir(const char *dir, gs_error *err)
+{
+    if (gs_make_dirs(dir, err))
+        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "cannot create the output folder: %s",
+                            err->message);
+    if (access(dir, W_OK) != 0)
+        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "output folder not writable: %s",
+                            strerror(errno));
+    return 0;
+}
+
+static int apply_options(gs_scene *sc, gs_error *err)
+{
+    gs_render_settings *rs = &sc->render;
+    if (opt_png)
+        rs->png_every = 1;
+    if (opt_png_every) {
+        char *end;
+        long k = strtol(opt_png_every, &end, 10);
+        if (*end || k < 1 || k > 1000000)
+            return gs_error_set(err, GS_ERR_INPUT, "", 0, "--png-every", "'%s' is not a whole number >= 1",
+                                opt_png_every);
+        rs->png_every = (int)k;
+    }
+    if (opt_no_video)
+        rs->video = -1;
+    if (opt_video) {
+        if (strchr(opt_video, '/') || !opt_video[0])
+            return gs_error_set(err, GS_ERR_INPUT, "", 0, "--video", "'%s': give a file name, not a path",
+                                opt_video);
+        snprintf(rs->video_file, sizeof rs->video_file, "%s", opt_video);
+    }
+    if (opt_backend)
+        snprintf(rs->backend, sizeof rs->backend, "%s", opt_backend);
+    double fps = rs->fps > 0 ? rs->fps : 30.0;
+    if (fps != (double)(long)fps)
+        return gs_error_set(err, GS_ERR_INPUT, sc->path, 0, "render.fps",
+                            "%g: the video frame rate must be a whole number", fps);
+    return 0;
+}
+
+static int render_scene(const gs_cli *cli, gs_scene *sc)
+{
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_render_desc probe;
+    if (apply_options(sc, &err) || gs_render_desc_from_settings(&sc->render, &sc->sim, &probe, &err)) {
+        if (!err.file[0])
+            snprintf(err.file, sizeof err.file, "%s", sc->path);
+        gs_cli_print_error(&err);
+        return 2;
+    }
+    char dir[1024], frames[1100], video[1400];
+    gs_cli_output_dir(cli, sc->name, dir, sizeof dir);
+    if (check_output_dir(dir, &err)) {
+        gs_cli_print_error(&err);
+        return 2;
+    }
+    const gs_render_settings *rs = &sc->render;
+    snprintf(frames, sizeof frames, "%s/frames", dir);
+    if (rs->png_every > 0 && check_output_dir(frames, &err)) {
+        gs_cli_print_error(&err);
+        return 2;
+    }
+    if (rs->video_file[0])
+        snprintf(video, sizeof video, "%s/%s", dir, rs->video_file);
+    else
+        snprintf(video, sizeof video, "%s/%s.mp4", dir, sc->name);
+
+    long total = gs_render_frame_count(rs, &sc->sim, NULL);
+    char label[200];
+    snprintf(label, sizeof label, "render %s", sc->name);
+    gs_progress_desc pd = {.label = label, .unit = "frames", .total = (double)total, .quiet = cli->quiet};
+    gs_progress prog = gs_progress_make(&pd);
+    gs_render_run_desc d = {.sim = &sc->sim, .settings = rs, .title = sc->name,
+                            .video_path = rs->video >= 0 ? video : NULL,
+                            .png_dir = rs->png_every > 0 ? frames : NULL, .png_every = rs->png_every,
+                            .progress = on_frame, .progress_user = &prog};
+    gs_record rec;
+    gs_record_init(&rec);
+    gs_render_run_result res;
+    int rc = gs_render_run(&d, &rec, &res, &err);
+    gs_progress_finish(&prog, rc == 0);
+    if (rc == 0)
+        rc = write_run_outputs(dir, sc, &rec, &err);
+    gs_record_free(&rec);
+    if (rc) {
+        gs_cli_print_error(&err);
+        return gs_cli_exit_status(&err);
+    }
+    if (!cli->quiet) {
+        fprintf(stderr, "glidesim: %ld frames %dx%d in %.1f s (%.1f frames/s) on %s\n", res.frames,
+                probe.width, probe.height, res.wall_s, res.wall_s > 0 ? res.frames / res.wall_s : 0.0,
+                res.gl_renderer);
+        if (d.video_path)
+            fprintf(stderr, "glidesim: wrote %s (%s)\n", video, res.codec);
+        if (res.pngs)
+            fprintf(stderr, "glidesim: wrote %ld PNGs in %s\n", res.pngs, frames);
+        fprintf(stderr, "glidesim: wrote %s/timeseries.csv and %s/summary.json\n", dir, dir);
+    }
+    return 0;
+}
+
+int gs_cmd_render(int argc, char **argv)
+{
+    gs_cli cli;
+    int rc = gs_cli_parse(&cli, &RENDER_CLI, argc, argv);
+    if (rc == GS_CLI_DONE)
+        return 0;
+    if (rc != GS_CLI_OK)
+        return 2;
+    gs_scene sc;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    if (gs_scene_load(&sc, cli.scene_path, cli.sets, cli.nsets, &err)) {
+        gs_cli_print_error(&err);
+        gs_cli_free(&cli);
+        return 2;
+    }
+    int status = render_scene(&cli, &sc);
+    gs_scene_free(&sc);
+    gs_cli_free(&cli);
+    return status;
+}

@@ -1,0 +1,220 @@
+/* render_run: simulate + render + encode, with encoding overlapped. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "../sim/constants.h"
+#include "frame_queue.h"
+#include "render_run.h"
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc *sim,
+                                 gs_render_desc *d, gs_error *err)
+{
+    memset(d, 0, sizeof *d);
+    d->width = rs->width > 0 ? rs->width : 1280;
+    d->height = rs->height > 0 ? rs->height : 720;
+    if (d->width % 2 || d->height % 2 || d->width < 16 || d->height < 16 || d->width > 8192 ||
+        d->height > 8192)
+        return gs_error_set(err, GS_ERR_INPUT, "", 0, d->width % 2 ? "render.width" : "render.height",
+                            "frame size %d x %d: width and height must be even, 16 to 8192 pixels",
+                            d->width, d->height);
+    if (gs_camera_kind_parse(rs->camera, &d->camera.kind) != 0)
+        return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.camera",
+                            "unknown camera '%s' (follow, side, top, underwater)", rs->camera);
+    if (gs_gl_backend_parse(rs->backend, &d->backend) != 0)
+        return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.backend",
+                            "unknown backend '%s' (osmesa, egl)", rs->backend);
+    d->camera.distance_m = rs->camera_distance_m;
+    d->camera.elevation_deg = rs->camera_elevation_deg;
+    d->camera.azimuth_deg = rs->camera_azimuth_deg;
+    d->camera.fov_deg = rs->camera_fov_deg;
+    d->vehicle = &sim->vehicle;
+    d->hs_m = sim->sea.hs_m;
+    d->tp_s = sim->sea.peak_frequency_rad_s > 0 ? 2.0 * GS_PI / sim->sea.peak_frequency_rad_s
+                                                : sim->sea.peak_period_s;
+    return 0;
+}
+
+long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim, double *t0)
+{
+    double fps = rs->fps > 0 ? rs->fps : 30.0;
+    double start = rs->start_s > 0 ? rs->start_s : 0.0;
+    double end = rs->end_s > 0 && rs->end_s < sim->duration_s ? rs->end_s : sim->duration_s;
+    if (t0)
+        *t0 = start;
+    if (end <= start)
+        return 0;
+    return (long)floor((end - start) * fps + 0.5);
+}
+
+/* Steps the sim, keeping the samples on both sides of the wanted time. */
+typedef struct stepper {
+    gs_sim *sim;
+    gs_record *rec;
+    long out_every;
+    gs_sample prev, cur;
+} stepper;
+
+static int stepper_record(stepper *st, gs_error *err)
+{
+    gs_sim_sample(st->sim, &st->cur);
+    if (st->rec && gs_sim_step_count(st->sim) % st->out_every == 0 && gs_record_push(st->rec, &st->cur))
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory for the record");
+    return 0;
+}
+
+static int stepper_start(stepper *st, gs_sim *sim, gs_record *rec, gs_error *err)
+{
+    const gs_sim_desc *d = gs_sim_get_desc(sim);
+    st->sim = sim;
+    st->rec = rec;
+    st->out_every = (long)floor(d->output_period_s / d->dt_s + 0.5);
+    if (st->out_every < 1)
+        st->out_every = 1;
+    if (stepper_record(st, err))
+        return -1;
+    st->prev = st->cur;
+    return 0;
+}
+
+static int stepper_step(stepper *st, gs_error *err)
+{
+    st->prev = st->cur;
+    if (gs_sim_step(st->sim, err))
+        return -1;
+    return stepper_record(st, err);
+}
+
+/* Advances until cur.t >= t (or the end) and interpolates. */
+static int stepper_sample_at(stepper *st, double t, gs_sample *out, gs_error *err)
+{
+    while (st->cur.t_s < t - 1e-9 && !gs_sim_done(st->sim))
+        if (stepper_step(st, err))
+            return -1;
+    if (st->cur.t_s <= t + 1e-9 || st->prev.t_s >= st->cur.t_s)
+        *out = st->cur;
+    else
+        gs_sample_lerp(&st->prev, &st->cur, t, out);
+    out->t_s = t;
+    return 0;
+}
+
+static int stepper_finish(stepper *st, gs_error *err)
+{
+    while (!gs_sim_done(st->sim))
+        if (stepper_step(st, err))
+            return -1;
+    if (st->rec)
+        st->rec->steps = *gs_sim_step_stats(st->sim);
+    return 0;
+}
+
+int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_result *res,
+                  gs_error *err)
+{
+    double t_start = wall_now();
+    memset(res, 0, sizeof *res);
+    gs_render_desc rd;
+    if (gs_render_desc_from_settings(d->settings, d->sim, &rd, err))
+        return -1;
+    rd.title = d->title;
+    rd.overlay = d->overlay;
+    rd.overlay_user = d->overlay_user;
+    int fps = (int)floor((d->settings->fps > 0 ? d->settings->fps : 30.0) + 0.5);
+    double t0;
+    long nframes = gs_render_frame_count(d->settings, d->sim, &t0);
+
+    gs_sim *sim = gs_sim_make(d->sim, err);
+    if (!sim)
+        return -1;
+    gs_renderer *r = gs_renderer_make(&rd, err);
+    if (!r) {
+        gs_sim_free(sim);
+        return -1;
+    }
+    snprintf(res->gl_renderer, sizeof res->gl_renderer, "%s", gs_renderer_gl_renderer(r));
+    snprintf(res->gl_version, sizeof res->gl_version, "%s", gs_renderer_gl_version(r));
+    gs_video_desc vd = {.path = d->video_path, .width = rd.width, .height = rd.height, .fps = fps,
+                        .codec = d->settings->codec, .crf = d->settings->crf,
+                        .preset = d->settings->preset};
+    gs_frame_queue_desc qd = {.width = rd.width, .height = rd.height, .video = d->video_path ? &vd : NULL};
+    uint8_t *rgba = malloc((size_t)rd.width * (size_t)rd.height * 4);
+    gs_frame_queue *q = rgba ? gs_frame_queue_make(&qd, err) : NULL;
+    if (!q) {
+        if (!rgba)
+            gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+        free(rgba);
+        gs_renderer_free(r);
+        gs_sim_free(sim);
+        return -1;
+    }
+    snprintf(res->codec, sizeof res->codec, "%s", gs_frame_queue_codec(q));
+
+    stepper st;
+    int rc = stepper_start(&st, sim, rec, err);
+    const gs_wave_field *wf = gs_sim_get_wave_field(sim);
+    int every = d->png_every > 0 ? d->png_every : 1;
+    for (long k = 0; rc == 0 && k < nframes; k++) {
+        gs_sample s;
+        double t = t0 + (double)k / fps;
+        if ((rc = stepper_sample_at(&st, t, &s, err)) != 0 || (rc = gs_renderer_frame(r, wf, &s, rgba, err)) != 0)
+            break;
+        char png[1100] = "";
+        if (d->png_dir && k % every == 0) {
+            snprintf(png, sizeof png, "%s/frame_%06ld.png", d->png_dir, k);
+            res->pngs++;
+        }
+        rc = gs_frame_queue_push(q, rgba, png[0] ? png : NULL, err);
+        res->frames = k + 1;
+        if (d->progress)
+            d->progress(d->progress_user, k + 1, nframes);
+    }
+    if (rc == 0)
+        rc = stepper_finish(&st, err);
+    gs_error qerr;
+    memset(&qerr, 0, sizeof qerr);
+    if (gs_frame_queue_finish(q, rc != 0, &qerr) != 0 && rc == 0) {
+        *err = qerr;
+        rc = -1;
+    }
+    free(rgba);
+    gs_renderer_free(r);
+    gs_sim_free(sim);
+    res->wall_s = wall_now() - t_start;
+    return rc;
+}
+
+int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs, double t,
+                          uint8_t *rgba, gs_error *err)
+{
+    gs_render_desc rd;
+    if (gs_render_desc_from_settings(rs, simd, &rd, err))
+        return -1;
+    rd.hud = -1;
+    gs_sim *sim = gs_sim_make(simd, err);
+    if (!sim)
+        return -1;
+    gs_renderer *r = gs_renderer_make(&rd, err);
+    int rc = r ? 0 : -1;
+    stepper st;
+    gs_sample s;
+    if (rc == 0)
+        rc = stepper_start(&st, sim, NULL, err);
+    if (rc == 0)
+        rc = stepper_sample_at(&st, t, &s, err);
+    if (rc == 0)
+        rc = gs_renderer_frame(r, gs_sim_get_wave_field(sim), &s, rgba, err);
+    gs_renderer_free(r);
+    gs_sim_free(sim);
+    return rc;
+}

@@ -1,0 +1,34 @@
+/* video_writer: RGBA frames to an MP4 file with libavcodec/libavformat:
+ * H.264 (libx264) in yuv420p, BT.709 tagged, +faststart, CRF and preset
+ * settable; the built-in mpeg4 encoder when libx264 is missing. Written to a
+ * temporary name and renamed on close. Synchronous: frame_queue.c runs it on
+ * its own thread. */
+#ifndef GS_VIDEO_WRITER_H
+#define GS_VIDEO_WRITER_H
+
+#include <stdint.h>
+
+#include "../sim/error.h"
+
+typedef struct gs_video_desc {
+    const char *path;           /* final file name (.mp4) */
+    int width, height;          /* even */
+    int fps;                    /* frames per second, > 0 */
+    const char *codec;          /* "" / NULL -> libx264, falling back to mpeg4 */
+    int crf;                    /* 0 -> 20 (x264); mpeg4 uses a matching qscale */
+    const char *preset;         /* NULL -> veryfast */
+    int threads;                /* encoder threads; 0 -> libavcodec's choice */
+} gs_video_desc;
+
+typedef struct gs_video_writer gs_video_writer;
+
+gs_video_writer *gs_video_writer_open(const gs_video_desc *desc, gs_error *err);
+/* rgba: width*height*4 bytes, top row first. */
+int gs_video_writer_write(gs_video_writer *w, const uint8_t *rgba, gs_error *err);
+/* Flushes the encoder, finishes the file and renames it into place; frees w.
+ * With abort = 1 the temporary file is removed instead. */
+int gs_video_writer_close(gs_video_writer *w, int abort, gs_error *err);
+/* The encoder actually used ("libx264" or "mpeg4"). */
+const char *gs_video_writer_codec(const gs_video_writer *w);
+
+#endif
