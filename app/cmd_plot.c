@@ -11,7 +11,7 @@ static void plot_usage(FILE *f)
 {
     fprintf(f,
             "usage: glidesim plot RUN_DIR [RUN_DIR...] --figure NAME -o FILE.{png,svg,pdf}\n"
-            "                     [--label L]... [--size WxH] [--dpi N] [--title T]\n\n"
+            "                     [--label L]... [--body sg|sf|both] [--size WxH] [--dpi N] [--title T]\n\n"
             "Draws one figure from run folders written by `glidesim run` (timeseries.csv,\n"
             "summary.json). Several folders are overlaid with a legend.\n\n"
             "  --figure NAME  one of:");
@@ -19,6 +19,7 @@ static void plot_usage(FILE *f)
     fprintf(f,
             "\n  -o FILE        output; the extension picks PNG, SVG or PDF\n"
             "  --label L      legend label of the next run folder, in order (default: folder name)\n"
+            "  --body B       sg, sf or both (default both: SF and SG where both apply)\n"
             "  --size WxH     figure size in mm (default 160x100)\n"
             "  --dpi N        PNG resolution (default 200)\n"
             "  --title T      title above the plot (default none)\n\n"
@@ -50,6 +51,7 @@ typedef struct plot_args {
     int n_dirs, n_labels;
     int figure;
     const char *out, *title;
+    gs_plot_body body;
     gs_plot_file_desc file;
 } plot_args;
 
@@ -67,12 +69,18 @@ static int parse_args(int argc, char **argv, plot_args *a)
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i];
         if (!strcmp(o, "--figure") || !strcmp(o, "-o") || !strcmp(o, "--label") || !strcmp(o, "--size") ||
-            !strcmp(o, "--dpi") || !strcmp(o, "--title")) {
+            !strcmp(o, "--dpi") || !strcmp(o, "--title") || !strcmp(o, "--body")) {
             if (need_value(i, argc, o)) return 2;
             const char *v = argv[++i];
             if (!strcmp(o, "--figure")) figure = v;
             else if (!strcmp(o, "-o")) a->out = v;
             else if (!strcmp(o, "--title")) a->title = v;
+            else if (!strcmp(o, "--body")) {
+                if (!strcmp(v, "sg")) a->body = GS_PLOT_BODY_SG;
+                else if (!strcmp(v, "sf")) a->body = GS_PLOT_BODY_SF;
+                else if (!strcmp(v, "both")) a->body = GS_PLOT_BODY_BOTH;
+                else return bad("--body '%s': expected sg, sf or both", v);
+            }
             else if (!strcmp(o, "--label")) {
                 if (a->n_labels >= GS_PLOT_RUNS_MAX) return bad("more than %s labels", "8");
                 a->labels[a->n_labels++] = v;
@@ -140,6 +148,7 @@ int gs_cmd_plot(int argc, char **argv)
             .n_runs = a.n_dirs,
             .labels = a.labels,
             .title = a.title,
+            .body = a.body,
         };
         if (gs_plot_write(a.out, &a.file, &d, &err)) rc = report(&err);
     }

@@ -74,6 +74,8 @@ typedef struct chart_ctx {
     double ax, ay, aw, ah;              /* plot area */
     double xmin, xmax, ymin, ymax;
     gs_ticks xt, yt;
+    double extra_top;                   /* room above the plot area for an outside legend */
+    int legend_outside;
 } chart_ctx;
 
 /* Unhinted metrics at 72 dpi: one pango point is one drawing unit, and the
@@ -210,10 +212,10 @@ static void fit_equal(chart_ctx *c, double x0, double x1, double y0, double y1)
     c->xmin = xm - 0.5 * k * c->aw; c->xmax = xm + 0.5 * k * c->aw;
     c->ymin = ym - 0.5 * k * c->ah; c->ymax = ym + 0.5 * k * c->ah;
     gs_ticks tx, ty;
-    gs_ticks_make(c->xmin, c->xmax, clampi((int)(c->aw / (6 * c->font_pt)), 3, 10), &tx);
-    gs_ticks_make(c->ymin, c->ymax, clampi((int)(c->ah / (3 * c->font_pt)), 3, 8), &ty);
+    int mx = clampi((int)(c->aw / (5.5 * c->font_pt)), 3, 10), my = clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10);
+    gs_ticks_make(c->xmin, c->xmax, mx, &tx);
+    gs_ticks_make(c->ymin, c->ymax, my, &ty);
     /* the finer step when both axes can take it without crowding */
-    int mx = clampi((int)(c->aw / (6 * c->font_pt)), 3, 10), my = clampi((int)(c->ah / (3 * c->font_pt)), 3, 8);
     double step = fmin(tx.step, ty.step);
     if ((c->xmax - c->xmin) / step > mx + 1 || (c->ymax - c->ymin) / step > my + 1) step = fmax(tx.step, ty.step);
     gs_ticks_inside(c->xmin, c->xmax, step, &c->xt);
@@ -222,22 +224,24 @@ static void fit_equal(chart_ctx *c, double x0, double x1, double y0, double y1)
 
 static void fit_free(chart_ctx *c, double x0, double x1, double y0, double y1)
 {
-    gs_ticks_make(x0, x1, clampi((int)(c->aw / (6 * c->font_pt)), 3, 10), &c->xt);
-    gs_ticks_make(y0, y1, clampi((int)(c->ah / (3 * c->font_pt)), 3, 8), &c->yt);
+    gs_ticks_make(x0, x1, clampi((int)(c->aw / (5.5 * c->font_pt)), 3, 10), &c->xt);
+    gs_ticks_make(y0, y1, clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10), &c->yt);
     c->ymin = c->yt.first;
     c->ymax = c->yt.last;
     if (c->ch->x_tight && x1 > x0) {
-        c->xmin = x0;
-        c->xmax = x1;
-        gs_ticks_inside(x0, x1, c->xt.step, &c->xt);
+        double pad = c->ch->x_pad_frac * (x1 - x0);
+        c->xmin = x0 - pad;
+        c->xmax = x1 + pad;
+        gs_ticks_inside(c->xmin, c->xmax, c->xt.step, &c->xt);
     } else {
         c->xmin = c->xt.first;
         c->xmax = c->xt.last;
     }
 }
 
-static int layout(chart_ctx *c, double width, double height)
+static int layout(chart_ctx *c, double width, double height, double extra_top)
 {
+    c->extra_top = extra_top;
     const gs_chart *ch = c->ch;
     double x0, x1, y0, y1;
     if (data_bounds(ch, &x0, &x1, &y0, &y1)) return -1;
@@ -247,7 +251,7 @@ static int layout(chart_ctx *c, double width, double height)
     text_size(c, ch->xlabel, 1.0, &w, &xl_h);
     text_size(c, ch->ylabel, 1.0, &w, &yl_h);
     text_size(c, "0123456789", 1.0, &w, &tick_h);
-    double top = ch->title ? title_h + 1.5 * pad : pad + 0.5 * tick_h;
+    double top = (ch->title ? title_h + 1.5 * pad : pad + 0.5 * tick_h) + extra_top;
     double bottom = tick + 0.3 * f + tick_h + pad + xl_h + pad;
     double right = 2.5 * f;
     double ylab_w = 2.5 * f;
@@ -397,7 +401,7 @@ static void draw_axes(chart_ctx *c)
     text_draw(c, c->ch->ylabel, 1.0, c->ax - tick - 0.3 * f - ymax_label_w - 0.5 * f, c->ay + 0.5 * c->ah,
               0.5, 1, 1, "ylabel");
     if (c->ch->title)
-        text_draw(c, c->ch->title, 1.15, c->ax + 0.5 * c->aw, c->ay - 0.75 * f, 0.5, 1, 0, "title");
+        text_draw(c, c->ch->title, 1.15, c->ax + 0.5 * c->aw, c->ay - c->extra_top - 0.75 * f, 0.5, 1, 0, "title");
 }
 
 static void draw_notes(chart_ctx *c)
@@ -515,10 +519,61 @@ static void legend_swatch(cairo_t *cr, gs_line_style st, double x, double y, dou
     if (st.marker != GS_MARK_NONE) draw_marker(cr, st, x + 0.5 * len, y);
 }
 
+/* Width of one entry in the outside (row) legend. */
+static double entry_width(chart_ctx *c, const legend_geom *g, int i)
+{
+    double w, h;
+    text_size(c, c->ch->legend[i].markup, 1.0, &w, &h);
+    return g->swatch + g->gap + w + 1.2 * c->font_pt;
+}
+
+/* Rows the outside legend needs within the plot width. */
+static int outside_rows(chart_ctx *c, const legend_geom *g)
+{
+    int rows = 1;
+    double x = 0;
+    for (int i = 0; i < c->ch->n_legend; i++) {
+        double w = entry_width(c, g, i);
+        if (x > 0 && x + w > c->aw) { rows++; x = 0; }
+        x += w;
+    }
+    return rows;
+}
+
+/* When every spot inside the axes would hide data, the legend goes above
+ * them as rows of entries, and the plot area shrinks to make room. */
+static void draw_legend_outside(chart_ctx *c, const legend_geom *g)
+{
+    int rows = outside_rows(c, g);
+    double y0 = c->ay - c->extra_top, x = 0;
+    int row = 0;
+    for (int i = 0; i < c->ch->n_legend; i++) {
+        double w = entry_width(c, g, i);
+        if (x > 0 && x + w > c->aw) { row++; x = 0; }
+        double yc = y0 + (row + 0.5) * g->row_h, bx = c->ax + x;
+        legend_swatch(c->cr, c->ch->legend[i].style, bx, yc, g->swatch);
+        text_draw(c, c->ch->legend[i].markup, 1.0, bx + g->swatch + g->gap, yc, 0, 0.5, 0, "legend");
+        x += w;
+    }
+    if (c->info) {
+        c->info->has_legend = 1;
+        c->info->legend_outside = 1;
+        c->info->legend_x = c->ax;
+        c->info->legend_y = y0;
+        c->info->legend_w = c->aw;
+        c->info->legend_h = rows * g->row_h;
+        c->info->legend_points_covered = 0;
+    }
+}
+
 static void draw_legend(chart_ctx *c)
 {
     if (c->ch->n_legend == 0) return;
     legend_geom g = legend_measure(c);
+    if (c->legend_outside) {
+        draw_legend_outside(c, &g);
+        return;
+    }
     double bx = 0, by = 0;
     long covered = 0;
     legend_place(c, &g, &bx, &by, &covered);
@@ -545,6 +600,23 @@ static void draw_legend(chart_ctx *c)
     }
 }
 
+/* Lays out; if no spot inside the axes leaves the data clear, lays out
+ * again with room for the legend above. */
+static int layout_with_legend(chart_ctx *c, double width, double height)
+{
+    if (layout(c, width, height, 0)) return -1;
+    if (c->ch->n_legend == 0) return 0;
+    legend_geom g = legend_measure(c);
+    double bx, by;
+    long covered;
+    legend_place(c, &g, &bx, &by, &covered);
+    if (covered == 0) return 0;
+    double extra = outside_rows(c, &g) * g.row_h + 0.4 * c->font_pt;
+    if (layout(c, width, height, extra)) return -1;
+    c->legend_outside = 1;
+    return 0;
+}
+
 int gs_chart_draw(const gs_chart *ch, cairo_t *cr, double width, double height, gs_plot_info *info)
 {
     chart_ctx c;
@@ -556,7 +628,7 @@ int gs_chart_draw(const gs_chart *ch, cairo_t *cr, double width, double height, 
     if (info) memset(info, 0, sizeof *info);
     cairo_save(cr);
     int rc = text_begin(&c);
-    if (rc == 0) rc = layout(&c, width, height);
+    if (rc == 0) rc = layout_with_legend(&c, width, height);
     if (rc == 0) {
         cairo_rectangle(cr, 0, 0, width, height);
         cairo_set_source_rgb(cr, 1, 1, 1);

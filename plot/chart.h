@@ -52,6 +52,7 @@ typedef struct gs_chart {
     int equal_aspect;           /* one data unit is the same length on both axes */
     int y_down;                 /* ymin at the top (depth) */
     int x_tight;                /* x limits at the data (time axes) rather than the ticks */
+    double x_pad_frac;          /* with x_tight: margin each side, as a fraction of the span */
     double font_pt, line_pt;
     int n_series, n_legend, n_notes;
     gs_series series[GS_CHART_SERIES_MAX];

@@ -37,6 +37,7 @@ typedef struct fig_build {
     double lw;
     int n_bufs;
     double *bufs[128];
+    int sg_on, sf_on;                       /* bodies drawn (desc->body) */
     char mae_txt[2][GS_PLOT_RUNS_MAX][64];  /* heading-error legend suffixes */
     char title[512];                        /* desc->title escaped for pango */
 } fig_build;
@@ -88,7 +89,7 @@ static gs_line_style body_style(const fig_build *b, int run, int is_sf)
     s.width_pt = b->lw;
     if (multi(b)) {
         s.color = gs_chart_palette(run);
-        if (is_sf) { s.dash = GS_DASH_DASHED; s.width_pt = 0.8 * b->lw; }
+        if (is_sf && b->sg_on) { s.dash = GS_DASH_DASHED; s.width_pt = 0.8 * b->lw; }
     } else {
         s.color = gs_chart_palette(is_sf ? 1 : 0);
         if (is_sf) s.width_pt = 0.9 * b->lw;
@@ -116,14 +117,18 @@ static gs_line_style key_style(const fig_build *b, int is_sf)
 }
 
 /* Legend for body lines: with one run "SG"/"SF" in their colours; with
- * several, one entry per run and grey keys for the line styles. */
-static void legend_bodies(fig_build *b, int both, const char *sg_suffix[], const char *sf_suffix[])
+ * several, one entry per run and grey keys for the line styles when both
+ * bodies are drawn. has_sf: the figure has an SF line at all. */
+static void legend_bodies(fig_build *b, int has_sf, const char *sg_suffix[], const char *sf_suffix[])
 {
     char buf[200], lab[128];
+    int sg = b->sg_on, sf = has_sf && b->sf_on;
     if (!multi(b)) {
-        snprintf(buf, sizeof buf, "SG%s", sg_suffix ? sg_suffix[0] : "");
-        gs_chart_add_legend(&b->ch, buf, body_style(b, 0, 0));
-        if (both) {
+        if (sg) {
+            snprintf(buf, sizeof buf, "SG%s", sg_suffix ? sg_suffix[0] : "");
+            gs_chart_add_legend(&b->ch, buf, body_style(b, 0, 0));
+        }
+        if (sf) {
             snprintf(buf, sizeof buf, "SF%s", sf_suffix ? sf_suffix[0] : "");
             gs_chart_add_legend(&b->ch, buf, body_style(b, 0, 1));
         }
@@ -131,10 +136,11 @@ static void legend_bodies(fig_build *b, int both, const char *sg_suffix[], const
     }
     for (int i = 0; i < b->d->n_runs; i++) {
         run_label(b, i, lab, sizeof lab);
-        snprintf(buf, sizeof buf, "%s%s%s", lab, sg_suffix ? sg_suffix[i] : "", sf_suffix ? sf_suffix[i] : "");
-        gs_chart_add_legend(&b->ch, buf, body_style(b, i, 0));
+        snprintf(buf, sizeof buf, "%s%s%s", lab, sg && sg_suffix ? sg_suffix[i] : "",
+                 sf && sf_suffix ? sf_suffix[i] : "");
+        gs_chart_add_legend(&b->ch, buf, body_style(b, i, !sg));
     }
-    if (both) {
+    if (sg && sf) {
         gs_chart_add_legend(&b->ch, "SG", key_style(b, 0));
         gs_chart_add_legend(&b->ch, "SF", key_style(b, 1));
     }
@@ -193,8 +199,9 @@ static int build_time_series(fig_build *b, const ts_spec *sp, gs_error *err)
             sf = unwrap(b, r, sp->sf);
             if (!sg || !sf) return oom(err);
         }
-        if (sf) gs_chart_add_series(ch, r->col[GS_COL_T], sf, n, r->n, body_style(b, i, 1), 1);
-        gs_chart_add_series(ch, r->col[GS_COL_T], sg, n, r->n, body_style(b, i, 0), 1);
+        if (sf && b->sf_on) gs_chart_add_series(ch, r->col[GS_COL_T], sf, n, r->n, body_style(b, i, 1), 1);
+        /* one-body columns (rudder, tension) are drawn whatever the body choice */
+        if (b->sg_on || !sf) gs_chart_add_series(ch, r->col[GS_COL_T], sg, n, r->n, body_style(b, i, 0), 1);
         if (sp->heading && r->has_heading_target) {
             if (add_target(b, r, sg, n)) return oom(err);
             any_target = 1;
@@ -239,15 +246,15 @@ static int build_heading_error(fig_build *b, gs_error *err)
                 e[k][j] = wrap180(r->col[cols[k]][j] - r->col[GS_COL_HEADING_TARGET][j]);
         }
         size_t n = shown(b, r);
-        gs_chart_add_series(ch, r->col[GS_COL_T], e[1], n, r->n, body_style(b, i, 1), 1);
-        gs_chart_add_series(ch, r->col[GS_COL_T], e[0], n, r->n, body_style(b, i, 0), 1);
+        if (b->sf_on) gs_chart_add_series(ch, r->col[GS_COL_T], e[1], n, r->n, body_style(b, i, 1), 1);
+        if (b->sg_on) gs_chart_add_series(ch, r->col[GS_COL_T], e[0], n, r->n, body_style(b, i, 0), 1);
         /* summary.json's MAE is the number the tables quote; without it the
          * mean over all samples that have a target */
         double sg_mae = isfinite(r->sg_mae_deg) ? r->sg_mae_deg : mean_abs(e[0], r->n);
         double sf_mae = isfinite(r->sf_mae_deg) ? r->sf_mae_deg : mean_abs(e[1], r->n);
         if (multi(b)) {
             snprintf(sg_txt[i], sizeof sg_txt[i], ": MAE SG %.2f°", sg_mae);
-            snprintf(sf_txt[i], sizeof sf_txt[i], ", SF %.2f°", sf_mae);
+            snprintf(sf_txt[i], sizeof sf_txt[i], "%s SF %.2f°", b->sg_on ? "," : ": MAE", sf_mae);
         } else {
             snprintf(sg_txt[i], sizeof sg_txt[i], ", MAE %.2f°", sg_mae);
             snprintf(sf_txt[i], sizeof sf_txt[i], ", MAE %.2f°", sf_mae);
@@ -284,27 +291,28 @@ static int build_trajectory(fig_build *b, gs_error *err)
         const gs_run_data *r = b->d->runs[i];
         size_t n = shown(b, r);
         gs_line_style sf = body_style(b, i, 1);
-        sf.dash = GS_DASH_DASHED;
-        gs_chart_add_series(ch, r->col[GS_COL_SF_EAST], r->col[GS_COL_SF_NORTH], n, r->n, sf, 1);
-        gs_chart_add_series(ch, r->col[GS_COL_SG_EAST], r->col[GS_COL_SG_NORTH], n, r->n, body_style(b, i, 0), 1);
+        if (b->sg_on) sf.dash = GS_DASH_DASHED;
+        if (b->sf_on) gs_chart_add_series(ch, r->col[GS_COL_SF_EAST], r->col[GS_COL_SF_NORTH], n, r->n, sf, 1);
+        if (b->sg_on)
+            gs_chart_add_series(ch, r->col[GS_COL_SG_EAST], r->col[GS_COL_SG_NORTH], n, r->n, body_style(b, i, 0), 1);
     }
     for (int i = 0; i < b->d->n_runs; i++) {
         const gs_run_data *r = b->d->runs[i];
         size_t n = shown(b, r);
-        gs_chart_add_series(ch, r->col[GS_COL_SG_EAST], r->col[GS_COL_SG_NORTH], 1, 1,
-                            marker_style(GS_MARK_OPEN_CIRCLE, (gs_rgb){0, 0, 0}, 0.6 * f), 0);
+        const double *e = r->col[b->sg_on ? GS_COL_SG_EAST : GS_COL_SF_EAST];
+        const double *no = r->col[b->sg_on ? GS_COL_SG_NORTH : GS_COL_SF_NORTH];
+        gs_chart_add_series(ch, e, no, 1, 1, marker_style(GS_MARK_OPEN_CIRCLE, (gs_rgb){0, 0, 0}, 0.6 * f), 0);
         if (b->d->until && n > 0)
-            gs_chart_add_series(ch, r->col[GS_COL_SG_EAST] + n - 1, r->col[GS_COL_SG_NORTH] + n - 1, 1, 1,
-                                marker_style(GS_MARK_CIRCLE, body_style(b, i, 0).color, 0.6 * f), 0);
+            gs_chart_add_series(ch, e + n - 1, no + n - 1, 1, 1,
+                                marker_style(GS_MARK_CIRCLE, body_style(b, i, !b->sg_on).color, 0.6 * f), 0);
     }
     if (multi(b)) {
         legend_bodies(b, 1, NULL, NULL);
-        b->ch.legend[b->ch.n_legend - 1].style.dash = GS_DASH_DASHED;
     } else {
-        gs_chart_add_legend(ch, "SG", body_style(b, 0, 0));
+        if (b->sg_on) gs_chart_add_legend(ch, "SG", body_style(b, 0, 0));
         gs_line_style sf = body_style(b, 0, 1);
-        sf.dash = GS_DASH_DASHED;
-        gs_chart_add_legend(ch, "SF", sf);
+        if (b->sg_on) sf.dash = GS_DASH_DASHED;
+        if (b->sf_on) gs_chart_add_legend(ch, "SF", sf);
     }
     gs_chart_add_legend(ch, "Start", marker_style(GS_MARK_OPEN_CIRCLE, (gs_rgb){0, 0, 0}, 0.6 * f));
     return 0;
@@ -328,6 +336,10 @@ static int build_vertical(fig_build *b, gs_error *err)
     snprintf(ch->xlabel, sizeof ch->xlabel, "<i>ξ</i> (m)");
     snprintf(ch->ylabel, sizeof ch->ylabel, "Depth <i>ζ</i> (m)");
     ch->y_down = 1;
+    /* along-track distance: limits at the data (markers kept whole by the
+     * margin), not stretched to the next 10 m tick */
+    ch->x_tight = 1;
+    ch->x_pad_frac = 0.03;
     double f = b->d->font_size_pt > 0 ? b->d->font_size_pt : 9.0;
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
     for (int i = 0; i < b->d->n_runs; i++) {
@@ -427,6 +439,8 @@ int gs_plot_draw(cairo_t *cr, double width, double height, const gs_plot_desc *d
     if (!b) return oom(err);
     b->d = desc;
     b->lw = desc->line_width_pt > 0 ? desc->line_width_pt : 1.1;
+    b->sg_on = desc->body != GS_PLOT_BODY_SF;
+    b->sf_on = desc->body != GS_PLOT_BODY_SG;
     b->ch.font_pt = desc->font_size_pt > 0 ? desc->font_size_pt : 9.0;
     if (desc->title) {
         char *esc = g_markup_escape_text(desc->title, -1);

@@ -48,9 +48,16 @@ typedef struct gs_plot_info {
     double xmin, xmax, ymin, ymax;             /* axis limits in data units */
     int y_down;                 /* 1: ymin at the top (depth axis) */
     int has_legend;
+    int legend_outside;         /* 1: above the plot area (every spot inside hid data) */
     double legend_x, legend_y, legend_w, legend_h;
     long legend_points_covered; /* data segments/markers under the legend box (0: covers no data) */
 } gs_plot_info;
+
+typedef enum gs_plot_body {
+    GS_PLOT_BODY_BOTH = 0,      /* SF and SG where both apply */
+    GS_PLOT_BODY_SG,            /* the glider only (the paper's Figures 13-17) */
+    GS_PLOT_BODY_SF
+} gs_plot_body;
 
 typedef struct gs_plot_desc {
     gs_plot_figure figure;
@@ -58,6 +65,7 @@ typedef struct gs_plot_desc {
     int n_runs;
     const char *const *labels;  /* n_runs legend labels; NULL or NULL entries -> run->name */
     const char *title;          /* plain text; NULL -> no title */
+    gs_plot_body body;          /* ignored by vertical, which always shows both */
     double font_size_pt;        /* 0 -> 9 */
     double line_width_pt;       /* 0 -> 1.1 */
     int until;                  /* 1: draw data only up to until_s (axes still fit the whole run) */

@@ -253,6 +253,23 @@ static void test_trajectory_axes(void **state)
     assert_true(in.legend_x >= in.area_x && in.legend_x + in.legend_w <= in.area_x + in.area_w);
 }
 
+/* A fast sine fills every corner of the axes: the legend must go above the
+ * plot area instead of over the data. */
+static void test_legend_outside_when_full(void **state)
+{
+    fx *f = *state;
+    const gs_run_data *runs[2] = {&f->a, &f->b};
+    gs_plot_info in;
+    gs_plot_desc d = {.figure = GS_FIG_SURGE_SPEED, .runs = runs, .n_runs = 2, .info = &in};
+    free(write_and_read(f, "full.svg", NULL, &d, NULL));
+    assert_true(in.has_legend);
+    assert_true(in.legend_outside);
+    assert_true(in.legend_y + in.legend_h <= in.area_y + 1e-9);
+    assert_true(in.legend_y >= 0);
+    assert_true(has_text(&in, "legend", "A"));
+    assert_true(has_text(&in, "legend", "B"));
+}
+
 /* Time-series axes: ticks cover the data; heading is unwrapped (run B turns
  * 200/60 = 3.33 times, so its SG heading runs 0..1200 deg, not 0..360). */
 static void test_heading_unwrapped(void **state)
@@ -444,6 +461,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_two_run_overlay_svg),
         cmocka_unit_test(test_trajectory_axes),
+        cmocka_unit_test(test_legend_outside_when_full),
         cmocka_unit_test(test_heading_unwrapped),
         cmocka_unit_test(test_heading_error_mae),
         cmocka_unit_test(test_same_input_same_svg),
