@@ -13,3 +13,17 @@ if(TARGET gs_imgcheck)
               LIBS gs_imgcheck)
   target_include_directories(test_imgcheck_cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 endif()
+
+# Golden frames (tests/golden): the regression check itself, as a user runs
+# it, and the proof that it fails when it should (mutations, seeds) and that
+# frames are deterministic across backends and llvmpipe thread counts. Both
+# need the renderer; they run the built glidesim and stay out of the
+# sanitizer build (a sanitized simulation would only slow them down).
+if(TARGET gs_imgcheck AND TARGET gs_render)
+  add_test(NAME golden_regression
+           COMMAND glidesim golden --out ${PROJECT_BINARY_DIR}/Testing/Temporary/golden-out)
+  set_tests_properties(golden_regression PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       LABELS golden)
+  gs_add_test(test_imgcheck_golden SOURCES test_imgcheck_golden.c LIBS gs_imgcheck
+              LABELS golden NO_SANITIZE)
+endif()
