@@ -81,6 +81,13 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
         gs_cli_print_error(&err);
         return gs_cli_exit_status(&err);
     }
+    /* Made now, before the run, so an unwritable DIR is found in a second
+     * rather than after an hour of simulation. */
+    if (gs_make_dirs(dir, &err)) {
+        gs_cli_print_error(&err);
+        gs_sim_free(sim);
+        return 1;
+    }
     char label[200];
     snprintf(label, sizeof label, "run %s", sc->name);
     gs_progress_desc pd = {.label = label, .unit = "s", .total = sc->sim.duration_s, .quiet = cli->quiet};
@@ -126,13 +133,8 @@ int gs_cmd_run(int argc, char **argv)
     }
     char dir[1024];
     gs_cli_output_dir(&cli, sc.name, dir, sizeof dir);
-    int status;
-    if (gs_make_dirs(dir, &err)) {
-        gs_cli_print_error(&err);
-        status = 1;
-    } else {
-        status = simulate(&cli, &sc, dir);
-    }
+
+    int status = simulate(&cli, &sc, dir);
     gs_scene_free(&sc);
     gs_cli_free(&cli);
     return status;

@@ -223,6 +223,42 @@ static void test_paths_relative_to_scene(void **state)
     gs_scene_free(&sc);
 }
 
+static void write_text(const char *name, const char *text)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/scene_tests/%s", GS_TEST_BINARY_DIR, name);
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_rao_file(void **state)
+{
+    (void)state;
+    scene_test_write("rao_dir_marker", "");     /* makes the folder */
+    write_text("tiny.3", "  6.0  180.0  1  0.5  90.0  0.0  0.5\n  6.0  180.0  3  1.2   0.0  1.2  0.0\n");
+    gs_scene sc;
+    gs_error err;
+    int rc = scene_test_load(&sc, "rao_scene", "sim: {duration_s: 1}\nsea: {rao_file: tiny.3}\n", NULL, 0, &err);
+    if (rc) fail_msg("%s:%d: %s: %s", err.file, err.line, err.key, err.message);
+    assert_non_null(strstr(sc.rao_file, "scene_tests/tiny.3"));
+    assert_true(sc.sim.loads.rao == &sc.rao);
+    assert_int_equal(sc.rao.n, 2);
+    assert_int_equal(sc.rao.mode[1], 3);
+    assert_true(sc.rao.re[1] == 1.2);
+    gs_scene_free(&sc);
+    assert_null(sc.sim.loads.rao);
+
+    /* A bad record is reported in the RAO file, with its line. */
+    write_text("tiny_bad.3", "6.0 180.0 1 0.5 90.0 0.0 0.5\n6.0 180.0 3 oops\n");
+    assert_int_equal(scene_test_load(&sc, "rao_bad", "sim: {duration_s: 1}\nsea: {rao_file: tiny_bad.3}\n", NULL,
+                                     0, &err), -1);
+    assert_int_equal(err.kind, GS_ERR_INPUT);
+    assert_non_null(strstr(err.file, "tiny_bad.3"));
+    assert_int_equal(err.line, 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -232,6 +268,7 @@ int main(void)
         cmocka_unit_test(test_set_overrides),
         cmocka_unit_test(test_shipped_scenes),
         cmocka_unit_test(test_paths_relative_to_scene),
+        cmocka_unit_test(test_rao_file),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
