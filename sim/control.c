@@ -20,9 +20,9 @@ gs_control_desc gs_control_desc_resolve(const gs_control_desc *d, double dt_s)
     if (r.sample_period_s == 0.0) r.sample_period_s = dt_s;
     if (r.mode == GS_CONTROL_HEADING_PID && r.kp == 0.0 && r.ki == 0.0 && r.kd == 0.0) {
         /* choice: gains calibrated at condition A (docs/validation.md) */
-        r.kp = 2.0;
-        r.ki = 0.05;
-        r.kd = 4.0;
+        r.kp = 1.5;
+        r.ki = 0.03;
+        r.kd = 2.0;
     }
     return r;
 }

@@ -78,15 +78,21 @@ void gs_metrics_compute(const gs_record *rec, const gs_sim_desc *d, gs_metrics *
 {
     memset(o, 0, sizeof *o);
     if (d->control.mode == GS_CONTROL_SCHEDULE) phase_stats(rec, d, o);
-    acc2 esf = {0}, esg = {0}, eta = {0}, usg = {0}, usf = {0};
+    acc2 esf = {0}, esg = {0}, eta = {0}, usg = {0}, usf = {0}, ssf = {0}, ssg = {0};
     for (size_t i = 0; i < rec->n; i++) {
         const gs_sample *s = &rec->samples[i];
         acc_add(&eta, s->wave_elevation_ref_m);
         acc_add(&usg, s->sg.u_m_s);
         acc_add(&usf, s->sf.u_m_s);
         if (d->control.mode == GS_CONTROL_HEADING_PID) {
-            acc_add(&esf, fabs(wrap(d->control.heading_target_rad - s->sf.heading_rad)));
-            acc_add(&esg, fabs(wrap(d->control.heading_target_rad - s->sg.heading_rad)));
+            double ef = fabs(wrap(d->control.heading_target_rad - s->sf.heading_rad));
+            double eg = fabs(wrap(d->control.heading_target_rad - s->sg.heading_rad));
+            acc_add(&esf, ef);
+            acc_add(&esg, eg);
+            if (s->t_s >= GS_METRICS_SETTLE_S - 1e-9) {
+                acc_add(&ssf, ef);
+                acc_add(&ssg, eg);
+            }
         }
     }
     if (d->control.mode == GS_CONTROL_HEADING_PID) {
@@ -94,6 +100,8 @@ void gs_metrics_compute(const gs_record *rec, const gs_sim_desc *d, gs_metrics *
         o->heading_target_rad = d->control.heading_target_rad;
         o->sf_mae_rad = acc_mean(&esf);
         o->sg_mae_rad = acc_mean(&esg);
+        o->sf_mae_settled_rad = acc_mean(&ssf);
+        o->sg_mae_settled_rad = acc_mean(&ssg);
     }
     const gs_step_stats *st = &rec->steps;
     o->rudder_mv_rad = st->control_updates > 0 ? st->rudder_abs_change_sum_rad / st->control_updates : 0.0;

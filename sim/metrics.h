@@ -8,6 +8,10 @@
 #include "sim.h"
 
 #define GS_PHASES_MAX GS_SCHEDULE_MAX
+/* Heading MAE is also given without the initial turn onto the target: the
+ * vehicle starts at rest with little rudder authority, and the first ~10-30 s
+ * dominate a whole-run MAE (physics notes (j)). */
+#define GS_METRICS_SETTLE_S 30.0
 
 typedef struct gs_moments {
     double u_mean_m_s, u_std_m_s;
@@ -27,7 +31,8 @@ typedef struct gs_metrics {
     gs_phase_stats phases[GS_PHASES_MAX];
     int has_heading;            /* heading-PID mode */
     double heading_target_rad;
-    double sf_mae_rad, sg_mae_rad;
+    double sf_mae_rad, sg_mae_rad;     /* over the whole run */
+    double sf_mae_settled_rad, sg_mae_settled_rad; /* from GS_METRICS_SETTLE_S on */
     double rudder_mv_rad;       /* mean |delta_k - delta_k-1| per control sample */
     double tension_mean_n, tension_max_n, slack_fraction;
     double hs_realised_m;       /* 4 sigma of the elevation at the origin */
