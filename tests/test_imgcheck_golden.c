@@ -131,8 +131,21 @@ static void frames_are_deterministic(void **state)
     assert_int_equal(golden("LP_NUM_THREADS=0", "--exact --quiet"), 0);
     assert_int_equal(golden("LP_NUM_THREADS=1", "--exact --quiet"), 0);
     assert_int_equal(golden("LP_NUM_THREADS=3", "--exact --quiet"), 0);
+    assert_int_equal(golden("LP_NATIVE_VECTOR_WIDTH=128", "--exact --quiet"), 0);
     assert_int_equal(golden(NULL, "--set sim.seed=4 --quiet --out " OUT "/seed4"), 1);
     for (int i = 0; i < NCASES; i++) assert_true(case_failed(CASES[i]));
+}
+
+/* 128-bit llvmpipe vectors change GL_RENDERER ("..., 128 bits"), so this
+ * is a genuinely different identity: the check must notice, say so, take
+ * the tolerant path, and (the pixels being the same) pass. */
+static void other_identity_takes_the_tolerant_path(void **state)
+{
+    (void)state;
+    if (same_identity != 1) skip();
+    assert_int_equal(golden("LP_NATIVE_VECTOR_WIDTH=128", "--out " OUT "/v128 side_moderate"), 0);
+    assert_non_null(strstr(output, "golden side_moderate: tolerant path (renderer identity differs from the baseline)"));
+    assert_non_null(strstr(output, "128 bits"));
 }
 
 /* A failure leaves the new frame and a diff picture, and says how to look. */
@@ -238,6 +251,7 @@ int main(void)
         cmocka_unit_test(mutations_fail_on_both_paths),
         cmocka_unit_test(one_frame_later_is_the_next_frame),
         cmocka_unit_test(frames_are_deterministic),
+        cmocka_unit_test(other_identity_takes_the_tolerant_path),
         cmocka_unit_test(failure_writes_frame_and_diff),
         cmocka_unit_test(baselines_change_only_with_update),
         cmocka_unit_test(bad_input_exits_2),
