@@ -1,0 +1,246 @@
+/* test_render_frame: frames rendered in-process at 320x180 from a 1 s
+ * simulation built from C structs: the frame has the size asked for, sky
+ * above the horizon and water below it (the horizon row computed from the
+ * camera matrices), the float's orange hull where the projection of its
+ * simulated position says, bit-identical frames from two renderers and from
+ * the OSMesa and EGL backends, and clear errors for bad sizes and broken
+ * shaders. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "../render/gl_util.h"
+#include "../render/render.h"
+#include "../sim/sim.h"
+
+enum { W = 320, H = 180 };
+
+typedef struct fixture {
+    gs_sim *sim;
+    gs_sample s;
+} fixture;
+
+/* Condition B sea, rudder schedule, 1 s. */
+static int setup(void **state)
+{
+    fixture *f = calloc(1, sizeof *f);
+    gs_sim_desc d;
+    memset(&d, 0, sizeof d);
+    d.duration_s = 1.0;
+    d.seed = 5;
+    d.initial_heading_rad = 0.5;
+    d.sea.hs_m = 1.25;
+    d.sea.peak_frequency_rad_s = 0.84;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    f->sim = gs_sim_make(&d, &err);
+    assert_non_null(f->sim);
+    while (!gs_sim_done(f->sim)) assert_int_equal(gs_sim_step(f->sim, &err), 0);
+    gs_sim_sample(f->sim, &f->s);
+    *state = f;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fixture *f = *state;
+    gs_sim_free(f->sim);
+    free(f);
+    return 0;
+}
+
+static gs_renderer *make_renderer(gs_camera_kind cam, gs_gl_backend backend)
+{
+    gs_render_desc d = {.width = W, .height = H, .backend = backend, .hud = -1};
+    d.camera.kind = cam;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_renderer *r = gs_renderer_make(&d, &err);
+    if (!r)
+        fprintf(stderr, "renderer: %s\n", err.message);
+    assert_non_null(r);
+    return r;
+}
+
+static uint8_t *render(fixture *f, gs_renderer *r)
+{
+    uint8_t *px = malloc((size_t)W * H * 4);
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    assert_int_equal(gs_renderer_frame(r, gs_sim_get_wave_field(f->sim), &f->s, px, &err), 0);
+    return px;
+}
+
+static void row_mean(const uint8_t *px, int y, double rgb[3])
+{
+    rgb[0] = rgb[1] = rgb[2] = 0;
+    for (int x = 0; x < W; x++)
+        for (int c = 0; c < 3; c++) rgb[c] += px[((size_t)y * W + x) * 4 + c] / (double)W;
+}
+
+static double luma(const double rgb[3]) { return 0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]; }
+
+/* Screen row of the horizon: a still-water point 3 km out along the view. */
+static double horizon_row(const gs_camera *cam)
+{
+    double dx = cam->target_gl[0] - cam->eye_gl[0], dz = cam->target_gl[2] - cam->eye_gl[2];
+    double n = sqrt(dx * dx + dz * dz);
+    double east = cam->eye_gl[0] + 3000.0 * dx / n, north = -(cam->eye_gl[2] + 3000.0 * dz / n);
+    double px, py;
+    assert_true(gs_camera_project(cam, W, H, north, east, 0.0, &px, &py));
+    return py;
+}
+
+static void test_sky_above_water_below(void **state)
+{
+    fixture *f = *state;
+    gs_renderer *r = make_renderer(GS_CAMERA_SIDE, GS_GL_BACKEND_OSMESA);
+    uint8_t *px = render(f, r);
+    double yh = horizon_row(gs_renderer_camera(r));
+    /* the side camera looks down 12 degrees with a 38 degree field: the
+     * horizon is in the upper part of the frame */
+    assert_true(yh > 10 && yh < H / 2);
+    double sky[3], sea[3];
+    row_mean(px, (int)yh - 6, sky);
+    row_mean(px, (int)yh + 60 < H ? (int)yh + 60 : H - 1, sea);
+    assert_true(sky[2] > sky[0]);              /* blue sky */
+    assert_true(luma(sky) > 150);
+    assert_true(sea[2] > sea[0] && sea[1] > sea[0]);   /* blue-green water */
+    assert_true(luma(sea) < luma(sky) - 40);
+    /* every pixel opaque */
+    for (size_t i = 0; i < (size_t)W * H; i++) assert_int_equal(px[4 * i + 3], 255);
+    free(px);
+    gs_renderer_free(r);
+}
+
+static int orange(const uint8_t *p) { return p[0] > p[2] + 60 && p[0] > 120; }
+
+static void test_float_where_projected(void **state)
+{
+    fixture *f = *state;
+    gs_renderer *r = make_renderer(GS_CAMERA_FOLLOW, GS_GL_BACKEND_OSMESA);
+    uint8_t *px = render(f, r);
+    const gs_camera *cam = gs_renderer_camera(r);
+    /* a point in the hull: its keel is 5 cm below the model's position and
+     * its deck 16 cm above the keel */
+    double x, y;
+    assert_true(gs_camera_project(cam, W, H, f->s.sf.north_m, f->s.sf.east_m, f->s.sf.down_m - 0.03, &x, &y));
+    assert_true(x > 20 && x < W - 20 && y > 20 && y < H - 20);
+    int hits = 0;
+    for (int dy = -2; dy <= 2; dy++)
+        for (int dx = -2; dx <= 2; dx++)
+            hits += orange(px + ((size_t)((int)y + dy) * W + (size_t)((int)x + dx)) * 4);
+    assert_true(hits >= 5);
+    /* and the sea beside it is not the hull */
+    for (int dx = 35; dx <= 45; dx++) {
+        assert_false(orange(px + ((size_t)(int)y * W + (size_t)((int)x - dx)) * 4));
+        assert_false(orange(px + ((size_t)(int)y * W + (size_t)((int)x + dx)) * 4));
+    }
+    /* the camera's target is the centre of the frame (closed form of lookAt) */
+    double cx, cy;
+    assert_true(gs_camera_project(cam, W, H, -cam->target_gl[2], cam->target_gl[0], -cam->target_gl[1], &cx, &cy));
+    assert_true(fabs(cx - W / 2.0) < 0.01 && fabs(cy - H / 2.0) < 0.01);
+    free(px);
+    gs_renderer_free(r);
+}
+
+static void test_two_renderers_identical(void **state)
+{
+    fixture *f = *state;
+    gs_renderer *a = make_renderer(GS_CAMERA_UNDERWATER, GS_GL_BACKEND_OSMESA);
+    uint8_t *pa = render(f, a);
+    gs_renderer_free(a);
+    gs_renderer *b = make_renderer(GS_CAMERA_UNDERWATER, GS_GL_BACKEND_OSMESA);
+    uint8_t *pb = render(f, b);
+    gs_renderer_free(b);
+    assert_memory_equal(pa, pb, (size_t)W * H * 4);
+    free(pa);
+    free(pb);
+}
+
+static void test_osmesa_equals_egl(void **state)
+{
+    fixture *f = *state;
+    gs_renderer *a = make_renderer(GS_CAMERA_FOLLOW, GS_GL_BACKEND_OSMESA);
+    uint8_t *pa = render(f, a);
+    gs_renderer_free(a);
+    gs_renderer *b = make_renderer(GS_CAMERA_FOLLOW, GS_GL_BACKEND_EGL);
+    assert_non_null(strstr(gs_renderer_gl_renderer(b), "llvmpipe"));
+    uint8_t *pb = render(f, b);
+    gs_renderer_free(b);
+    assert_memory_equal(pa, pb, (size_t)W * H * 4);
+    free(pa);
+    free(pb);
+}
+
+static void test_bad_sizes(void **state)
+{
+    (void)state;
+    int sizes[][2] = {{321, 180}, {320, 181}, {0, 180}, {8, 8}};
+    for (int i = 0; i < 4; i++) {
+        gs_render_desc d = {.width = sizes[i][0], .height = sizes[i][1], .hud = -1};
+        gs_error err;
+        memset(&err, 0, sizeof err);
+        assert_null(gs_renderer_make(&d, &err));
+        assert_int_equal(err.kind, GS_ERR_INPUT);
+        assert_non_null(strstr(err.message, "even"));
+    }
+}
+
+static void test_broken_shader_reports_log(void **state)
+{
+    (void)state;
+    gs_renderer *r = make_renderer(GS_CAMERA_TOP, GS_GL_BACKEND_OSMESA);
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    GLuint p = gs_gl_program_from_source("broken.frag", "void main() { gl_Position = vec4(0); }",
+                                         "out vec4 c; void main() { c = undefined_thing; }", &err);
+    assert_int_equal(p, 0);
+    assert_non_null(strstr(err.message, "does not compile"));
+    assert_non_null(strstr(err.message, "undefined_thing"));
+    assert_string_equal(err.file, "broken.frag");
+    gs_renderer_free(r);
+}
+
+static void test_hud_draws_text(void **state)
+{
+    fixture *f = *state;
+    gs_render_desc d = {.width = W, .height = H, .hud = 0, .title = "hud test"};
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_renderer *r = gs_renderer_make(&d, &err);
+    assert_non_null(r);
+    uint8_t *with = render(f, r);
+    gs_renderer_free(r);
+    d.hud = -1;
+    r = gs_renderer_make(&d, &err);
+    uint8_t *without = render(f, r);
+    gs_renderer_free(r);
+    /* the text panel (top left) changes pixels; the frame centre does not */
+    int changed_panel = 0;
+    for (int y = 5; y < 40; y++)
+        for (int x = 5; x < 80; x++)
+            changed_panel += memcmp(with + ((size_t)y * W + x) * 4, without + ((size_t)y * W + x) * 4, 3) != 0;
+    assert_true(changed_panel > 200);
+    size_t c = ((size_t)(H / 2) * W + W / 2) * 4;
+    assert_memory_equal(with + c, without + c, 4);
+    free(with);
+    free(without);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_sky_above_water_below), cmocka_unit_test(test_float_where_projected),
+        cmocka_unit_test(test_two_renderers_identical), cmocka_unit_test(test_osmesa_equals_egl),
+        cmocka_unit_test(test_bad_sizes),             cmocka_unit_test(test_broken_shader_reports_log),
+        cmocka_unit_test(test_hud_draws_text),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
