@@ -24,8 +24,9 @@ static const gs_cli_desc RUN_CLI = {
                "(the resolved scene, Hs, per-phase and heading statistics, tension).",
     .details = "Nothing is written when the scene is invalid. Outputs are written to temporary\n"
                "names and renamed when complete, so an existing timeseries.csv is either the\n"
-               "old or the new one. A run that diverges prints the time and the quantity and\n"
-               "exits 1 without writing outputs. Same scene and seed: identical bytes.",
+               "old or the new one. A run that diverges prints the time and the quantity,\n"
+               "writes the rows it has as DIR/timeseries.partial.csv (no summary.json) and\n"
+               "exits 1. Same scene and seed: identical bytes.",
 };
 
 static int on_progress(void *user, double t_s, double duration_s)
@@ -72,6 +73,24 @@ fail:
     return -1;
 }
 
+/* What a diverged run got through, under a name no reader mistakes for a
+ * finished run: the rows just before a blow-up are what one wants to see. */
+static void write_partial(const char *dir, const gs_record *rec, int quiet)
+{
+    if (rec->n == 0) return;
+    char path[1100];
+    snprintf(path, sizeof path, "%s/timeseries.partial.csv", dir);
+    gs_atomic_file af;
+    gs_error err;
+    if (gs_atomic_open(&af, path, &err)) return;
+    if (gs_output_csv_write(af.f, rec) || gs_atomic_commit(&af, &err)) {
+        gs_atomic_abort(&af);
+        return;
+    }
+    if (!quiet)
+        fprintf(stderr, "glidesim: the rows up to t = %g s are in %s\n", rec->samples[rec->n - 1].t_s, path);
+}
+
 static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
 {
     gs_error err;
@@ -99,6 +118,7 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
         gs_progress_finish(&prog, 0);
         gs_cli_print_error(&err);
         status = err.kind == GS_ERR_INPUT ? 2 : 1;
+        write_partial(dir, &rec, cli->quiet);
     } else {
         gs_progress_finish(&prog, 1);
         gs_metrics m;

@@ -3,7 +3,7 @@
  * scheduled rudder in every row and a valid summary.json; the same seed
  * gives byte-identical files and another seed different ones; bad input
  * exits 2 with file:line: key: message and creates nothing; a diverging run
- * exits 1 and leaves no outputs. */
+ * exits 1 and leaves only timeseries.partial.csv. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
@@ -215,7 +215,11 @@ static void test_divergence_writes_nothing(void **state)
     expect_status(&r, 1);
     expect_stderr(&r, "diverged");
     cli_result_free(&r);
-    assert_int_equal(cli_dir_count(dir), 0);
+    /* Only the partial rows, under a name that says so. */
+    assert_int_equal(cli_dir_count(dir), 1);
+    char *partial = read_in(dir, "timeseries.partial.csv", NULL);
+    assert_true(!strncmp(partial, HEADER, strlen(HEADER)));
+    free(partial);
 }
 
 static void test_replaces_old_outputs(void **state)
