@@ -107,13 +107,13 @@ typedef struct golden_render {
 
 /* Defaults of the tolerant path. No second Mesa build was at hand to
  * calibrate them against real cross-version differences; they come from what
- * the mutations do to the canonical cases. The frames are dark, so a hidden
- * cable changes pixels by only 0.045-0.12 (10-50 levels): threshold 0.02
- * (about 5 grey levels) still counts 22-67 of its pixels, a float moved 5 cm
- * 18 or more, against 8 allowed for edge pixels that rasterise differently.
- * A 3-level water shift moves the mean colour by about 3 levels (0.5
- * allowed). The pHash of these low-contrast frames is noisy (re-rendering one
- * frame later moves it 8-36 bits), so it only guards against gross changes.
+ * the mutations do to the canonical cases. The cable is thin and dark on
+ * dark water: threshold 0.02 (about 5 grey levels) still counts 12-69 of its
+ * pixels when it is hidden, a float moved 5 cm 25-84 (8-12 seen from the top
+ * camera), against 8 allowed for edge pixels that rasterise differently. A
+ * 3-level water shift moves no pixel by 0.02 but the mean colour by about 3
+ * levels (0.5 allowed). The pHash of these low-contrast frames is noisy (one
+ * frame later moves it 6-24 bits), so it only guards against gross changes.
  * Tune per case in baseline.json once a real cross-version diff is seen. */
 static const golden_tolerance GOLDEN_DEFAULT_TOLERANCE = {0.02, 8, 0.5, 10};
 
