@@ -9,6 +9,7 @@ static const gs_command COMMANDS[] = {
     {"run", "simulate a scene and write timeseries.csv and summary.json", gs_cmd_run},
     {"render", "simulate a scene and render it headlessly to MP4 and PNG frames", gs_cmd_render},
     {"plot", "draw a journal-style figure (PNG/SVG/PDF) from run folders", gs_cmd_plot},
+    {"report", "run the paper's scenes and write every figure and index.html", gs_cmd_report},
     {"hash", "exact (decoded pixels) and perceptual hashes of PNG images", gs_cmd_hash},
     {"compare", "compare two PNG frames pixel by pixel; write a diff image", gs_cmd_compare},
     {"validate", "run the paper's scenes over seeds and print the comparison with the paper", gs_cmd_validate},

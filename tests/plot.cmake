@@ -13,4 +13,9 @@ if(TARGET gs_plot)
               ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_fixture.c ${PROJECT_SOURCE_DIR}/app/cmd_plot.c
               LIBS gs_plot)
   target_include_directories(test_plot_cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
+  # The whole report with one seed: seconds in a release build, minutes
+  # under ASan, so not in the sanitizer run.
+  gs_add_test(test_plot_report SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_report.c
+              ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_fixture.c LIBS m NO_SANITIZE)
+  add_dependencies(test_plot_report glidesim)
 endif()

@@ -1,0 +1,471 @@
+/* cmd_report: `glidesim report [-o DIR]` - the paper's scenes run again and
+ * drawn as the paper's figures, in one offline index.html with the Table 6 /
+ * Table 7 comparison beside the paper's values. Steps: the nine scenes of
+ * scenes/paper into DIR/runs/<scene>/ (as `glidesim run` writes them), every
+ * figure into DIR/figures/ as SVG (for LaTeX), PDF and PNG (for slides and
+ * the page), the multi-seed validation (validation.h, the same numbers as
+ * docs/validation.md), then the page. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "../scene/scene.h"
+#include "../sim/metrics.h"
+#include "../sim/sim.h"
+#include "atomic_file.h"
+#include "cli_common.h"
+#include "commands.h"
+#include "output_csv.h"
+#include "output_summary.h"
+#include "plot.h"
+#include "progress.h"
+#include "validation.h"
+
+enum { SC_LONG = 0, SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D, SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D,
+       SC_COUNT };
+
+static const char *const SCENES[SC_COUNT] = {
+    "longitudinal_A", "turning_A", "turning_B", "turning_C", "turning_D",
+    "heading_A", "heading_B", "heading_C", "heading_D",
+};
+
+/* One figure of the report: which runs, which figure, and the paper's
+ * figure it regenerates (0: none, an extra of ours). */
+typedef struct report_fig {
+    const char *file;           /* base name in figures/ */
+    gs_plot_figure figure;
+    int runs[4];
+    int n_runs;
+    gs_plot_body body;
+    int paper_fig;
+    const char *caption;        /* the paper's caption, or ours for extras */
+    const char *note;           /* what to compare */
+} report_fig;
+
+#define TURN4 {SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D}, 4
+#define HEAD4 {SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D}, 4
+
+static const report_fig FIGS[] = {
+    {"fig07_vertical", GS_FIG_VERTICAL, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 7, "Motion of a WG on vertical plane.",
+     "SF at the surface, SG about 6-7 m below, umbilical taut at five instants; the paper shows the first 100 s."},
+    {"fig08_surge_speed", GS_FIG_SURGE_SPEED, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 8,
+     "Longitudinal velocities of SG and SF in first 100 s.",
+     "Wave-frequency oscillation of both bodies, SG fluctuating more; paper mean 0.161 m/s."},
+    {"fig09_trajectory", GS_FIG_TRAJECTORY, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 9,
+     "Motion of a WG on horizontal plane.", "SF and SG tracks stay together under the umbilical constraint."},
+    {"fig10_heading", GS_FIG_HEADING, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 10,
+     "Heading of SG and SF during the turning motion.",
+     "Heading grows roughly linearly under +20 deg rudder, then turns back under -50 deg."},
+    {"fig11_sway_speed", GS_FIG_SWAY_SPEED, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 11,
+     "Lateral velocities of SG and SF in turning motion.", "Negative sway under positive rudder, positive after 100 s."},
+    {"fig12_heading_control", GS_FIG_HEADING, {SC_HEAD_A}, 1, GS_PLOT_BODY_BOTH, 12,
+     "Heading response of SG and SF when using the PID controller.",
+     "Heading fluctuates about the 20 deg set point; the SF oscillates more than the SG."},
+    {"fig13_heading", GS_FIG_HEADING, TURN4, GS_PLOT_BODY_SG, 13,
+     "Heading of SG in turning motion under different conditions.",
+     "B, C, D turn faster than A (higher waves); A differs most."},
+    {"fig14_trajectory", GS_FIG_TRAJECTORY, TURN4, GS_PLOT_BODY_SG, 14,
+     "Horizontal plane trajectory of SG turning motion under different conditions.",
+     "Two loops of different size in A; more loops at Hs 1.25 m; C stretched along xi, D along eta."},
+    {"fig15_yaw_rate", GS_FIG_YAW_RATE, TURN4, GS_PLOT_BODY_SG, 15,
+     "Yaw rate of SG turning motion under different conditions.", "Higher yaw rate at Hs 1.25 m (B, C, D)."},
+    {"fig16_surge_speed", GS_FIG_SURGE_SPEED, TURN4, GS_PLOT_BODY_SG, 16,
+     "Longitudinal velocities of SG turning motion under different conditions.",
+     "Wave-frequency oscillation; about twice the speed at Hs 1.25 m; currents change little."},
+    {"fig17_sway_speed", GS_FIG_SWAY_SPEED, TURN4, GS_PLOT_BODY_SG, 17,
+     "Lateral velocities of SG turning motion under different conditions.",
+     "Sway goes from negative to positive when the rudder reverses at 100 s."},
+    {"fig18_heading_tracking", GS_FIG_HEADING, HEAD4, GS_PLOT_BODY_BOTH, 18,
+     "Heading tracking curves of wave gliders under different conditions.",
+     "SF overshoots and oscillates more than the SG; worse at Hs 1.25 m; currents matter little."},
+    {"fig19_rudder", GS_FIG_RUDDER, HEAD4, GS_PLOT_BODY_BOTH, 19, "Rudder angle variation curves under different conditions.",
+     "Large initial deflection, then small corrections; more rudder activity at Hs 1.25 m."},
+    {"heading_error", GS_FIG_HEADING_ERROR, HEAD4, GS_PLOT_BODY_BOTH, 0,
+     "Heading error of SF and SG under heading control, with the MAE of Table 7.",
+     "The MAE in the legend is summary.json's (seed 1); Table 7 below averages over seeds."},
+    {"tension_longitudinal", GS_FIG_TENSION, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 0,
+     "Umbilical tension during the longitudinal run.",
+     "The paper states the umbilical \"remains in tension throughout\"; zero means slack."},
+    {"tension_turning", GS_FIG_TENSION, TURN4, GS_PLOT_BODY_BOTH, 0, "Umbilical tension during the turning runs.",
+     "Snap loads grow with wave height."},
+};
+#define N_FIGS ((int)(sizeof FIGS / sizeof FIGS[0]))
+
+static const char *const EXTS[3] = {"svg", "pdf", "png"};
+
+typedef struct report {
+    char out[1024];
+    char scene_dir[1024];
+    int seeds;
+    int quiet;
+    gs_run_data runs[SC_COUNT];
+    int loaded[SC_COUNT];
+    gs_validation val;
+} report;
+
+/* ---- runs ----------------------------------------------------------------- */
+
+static int on_run_progress(void *user, double t_s, double duration_s)
+{
+    (void)duration_s;
+    gs_progress_update((gs_progress *)user, t_s);
+    return 0;
+}
+
+/* timeseries.csv and summary.json, both or neither. */
+static int write_run(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m, gs_error *err)
+{
+    char path[1300];
+    gs_atomic_file csv, sum;
+    memset(&csv, 0, sizeof csv);
+    memset(&sum, 0, sizeof sum);
+    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
+    if (gs_atomic_open(&csv, path, err)) return -1;
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    if (gs_atomic_open(&sum, path, err)) {
+        gs_atomic_abort(&csv);
+        return -1;
+    }
+    int rc = 0;
+    if (gs_output_csv_write(csv.f, rec)) rc = gs_error_set(err, GS_ERR_IO, csv.path, 0, NULL, "write error");
+    else if (gs_output_summary_write(sum.f, sc, m, rec->n))
+        rc = gs_error_set(err, GS_ERR_IO, sum.path, 0, NULL, "write error");
+    else if (gs_atomic_commit(&csv, err)) rc = -1;
+    else if (gs_atomic_commit(&sum, err)) {
+        unlink(csv.path);
+        rc = -1;
+    }
+    if (rc) {
+        gs_atomic_abort(&csv);
+        gs_atomic_abort(&sum);
+    }
+    return rc;
+}
+
+static int run_scene(report *r, int k, gs_error *err)
+{
+    char path[1200], dir[1200];
+    snprintf(path, sizeof path, "%s/%s.yaml", r->scene_dir, SCENES[k]);
+    snprintf(dir, sizeof dir, "%s/runs/%s", r->out, SCENES[k]);
+    gs_scene sc;
+    if (gs_scene_load(&sc, path, NULL, 0, err)) return -1;
+    int rc = gs_make_dirs(dir, err);
+    gs_sim *sim = rc ? NULL : gs_sim_make(&sc.sim, err);
+    if (!sim) rc = -1;
+    if (rc == 0) {
+        char label[200];
+        snprintf(label, sizeof label, "report: run %d/%d %s", k + 1, SC_COUNT, SCENES[k]);
+        gs_progress_desc pd = {.label = label, .unit = "s", .total = sc.sim.duration_s, .quiet = r->quiet};
+        gs_progress prog = gs_progress_make(&pd);
+        gs_record rec;
+        gs_record_init(&rec);
+        rc = gs_sim_run(sim, &rec, on_run_progress, &prog, err);
+        gs_progress_finish(&prog, rc == 0);
+        if (rc == 0) {
+            gs_metrics m;
+            gs_metrics_compute(&rec, gs_sim_get_desc(sim), &m);
+            rc = write_run(dir, &sc, &rec, &m, err);
+        }
+        gs_record_free(&rec);
+    }
+    gs_sim_free(sim);
+    gs_scene_free(&sc);
+    /* read back what was written: the figures come from the files, as a
+     * user's `glidesim plot` would */
+    if (rc == 0) rc = gs_run_data_load(&r->runs[k], dir, err);
+    if (rc == 0) r->loaded[k] = 1;
+    return rc;
+}
+
+/* ---- figures -------------------------------------------------------------- */
+
+static const char COND[4] = {'A', 'B', 'C', 'D'};
+
+static int draw_figure(report *r, const report_fig *fg, gs_error *err)
+{
+    const gs_run_data *runs[4];
+    const char *labels[4];
+    static const char *const COND_LABEL[4] = {"A", "B", "C", "D"};
+    for (int i = 0; i < fg->n_runs; i++) {
+        int k = fg->runs[i];
+        runs[i] = &r->runs[k];
+        /* the paper's condition letter; the longitudinal run has only A */
+        labels[i] = COND_LABEL[k == SC_LONG ? 0 : (k - SC_TURN_A) % 4];
+    }
+    gs_plot_desc d = {
+        .figure = fg->figure, .runs = runs, .n_runs = fg->n_runs, .labels = labels, .body = fg->body,
+    };
+    for (int e = 0; e < 3; e++) {
+        char path[1300];
+        snprintf(path, sizeof path, "%s/figures/%s.%s", r->out, fg->file, EXTS[e]);
+        if (gs_plot_write(path, NULL, &d, err)) return -1;
+    }
+    return 0;
+}
+
+/* ---- page ----------------------------------------------------------------- */
+
+static void html_escape(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        if (*s == '<') fputs("&lt;", f);
+        else if (*s == '>') fputs("&gt;", f);
+        else if (*s == '&') fputs("&amp;", f);
+        else if (*s == '"') fputs("&quot;", f);
+        else fputc(*s, f);
+    }
+}
+
+static void html_head(FILE *f, const report *r)
+{
+    fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+               "<title>glidesim report: Li, Gu &amp; Zhu (2025) regenerated</title>\n<style>\n"
+               "body{font-family:'DejaVu Sans',sans-serif;max-width:60em;margin:2em auto;padding:0 1em;"
+               "color:#222;line-height:1.45}\n"
+               "h1{font-size:1.6em}h2{font-size:1.25em;margin-top:2em;border-bottom:1px solid #ccc}\n"
+               "figure{margin:1.5em 0}figure img{width:100%%;height:auto;border:1px solid #eee}\n"
+               "figcaption{font-size:.9em}figcaption .files{color:#666}\n"
+               "table{border-collapse:collapse;font-size:.85em;margin:1em 0}\n"
+               "th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right}th{background:#f4f4f4}\n"
+               "td.l,th.l{text-align:left}.paper{color:#555}.note{font-size:.9em;color:#444}\n"
+               "</style>\n</head>\n<body>\n");
+    fprintf(f, "<h1>glidesim report: the wave glider of Li, Gu &amp; Zhu (2025)</h1>\n"
+               "<p>Every scene of <code>%s</code> run by glidesim %s and drawn as the figures of "
+               "Li, P.; Gu, L.; Zhu, L. <i>Motion Characteristics Analysis of the Wave Glider Under Wave and "
+               "Current Coupling</i>, J. Mar. Sci. Eng. 2025, 13, 2272. Figures are from one run per scene "
+               "(the scene's own seed); the tables average over %d seeds, because one 200 s sea differs "
+               "from the next. Run folders: <code>runs/</code>; figures as SVG, PDF and PNG: "
+               "<code>figures/</code>.</p>\n", r->scene_dir, GLIDESIM_VERSION, r->seeds);
+}
+
+static void html_figure(FILE *f, const report_fig *fg)
+{
+    fprintf(f, "<figure id=\"%s\">\n<img src=\"figures/%s.png\" alt=\"", fg->file, fg->file);
+    html_escape(f, fg->caption);
+    fprintf(f, "\">\n<figcaption>");
+    if (fg->paper_fig) fprintf(f, "<b>Paper Figure %d.</b> ", fg->paper_fig);
+    else fprintf(f, "<b>Extra.</b> ");
+    html_escape(f, fg->caption);
+    fprintf(f, " <span class=\"note\">");
+    html_escape(f, fg->note);
+    fprintf(f, "</span> <span class=\"files\">[<a href=\"figures/%s.svg\">SVG</a> "
+               "<a href=\"figures/%s.pdf\">PDF</a> <a href=\"figures/%s.png\">PNG</a>]</span>"
+               "</figcaption>\n</figure>\n", fg->file, fg->file, fg->file);
+}
+
+static void html_figures(FILE *f, int paper_lo, int paper_hi, const char *title)
+{
+    fprintf(f, "<h2>%s</h2>\n", title);
+    for (int i = 0; i < N_FIGS; i++)
+        if (FIGS[i].paper_fig >= paper_lo && FIGS[i].paper_fig <= paper_hi) html_figure(f, &FIGS[i]);
+}
+
+static void cell(FILE *f, gs_val_stat s, double paper, const char *fmt)
+{
+    char a[64], b[64], c[64];
+    snprintf(a, sizeof a, fmt, s.mean);
+    snprintf(b, sizeof b, fmt, s.spread);
+    snprintf(c, sizeof c, fmt, paper);
+    fprintf(f, "<td>%s &plusmn; %s</td><td class=\"paper\">%s</td>", a, b, c);
+}
+
+static void html_table6(FILE *f, const gs_validation *v)
+{
+    fprintf(f, "<h2>Table 6: turning motion of the SG</h2>\n<p class=\"note\">Rudder +20&deg; for 0&ndash;100 s, "
+               "&minus;50&deg; for 100&ndash;200 s. glidesim: mean &plusmn; spread (standard deviation between "
+               "seeds) over %d seeds; paper in grey. Yaw rate in rad/s: the paper's header says deg/s, but only "
+               "rad/s fits its turning radii and loop counts (see docs/validation.md).</p>\n", v->seeds);
+    fprintf(f, "<table>\n<tr><th class=\"l\">cond.</th><th>rudder</th><th colspan=2>u mean (m/s)</th>"
+               "<th colspan=2>u std</th><th colspan=2>r mean (rad/s)</th><th colspan=2>r std</th>"
+               "<th colspan=2>v mean (m/s)</th><th colspan=2>v std</th></tr>\n");
+    fprintf(f, "<tr><th></th><th></th>");
+    for (int i = 0; i < 6; i++) fprintf(f, "<th>glidesim</th><th>paper</th>");
+    fprintf(f, "</tr>\n");
+    for (int c = 0; c < GS_VAL_CONDITIONS; c++)
+        for (int p = 0; p < GS_VAL_PHASES; p++) {
+            const gs_val_turning *t = &v->turning[c][p];
+            const gs_paper_turning *q = &GS_PAPER_TABLE6[c][p];
+            fprintf(f, "<tr><td class=\"l\">%c</td><td>%+.0f&deg;</td>", COND[c], t->rudder_deg);
+            cell(f, t->u_mean, q->u_mean, "%.3f");
+            cell(f, t->u_std, q->u_std, "%.3f");
+            cell(f, t->r_mean, q->r_mean, "%+.3f");
+            cell(f, t->r_std, q->r_std, "%.3f");
+            cell(f, t->v_mean, q->v_mean, "%+.3f");
+            cell(f, t->v_std, q->v_std, "%.3f");
+            fprintf(f, "</tr>\n");
+        }
+    fprintf(f, "</table>\n<p>Longitudinal run (condition A, rudder 0): SG mean surge speed "
+               "%.3f &plusmn; %.3f m/s; paper %.3f m/s (Wen: 0.17 m/s).</p>\n",
+            v->longitudinal_u.mean, v->longitudinal_u.spread, GS_PAPER_LONGITUDINAL_U);
+}
+
+static void html_table7(FILE *f, const gs_validation *v)
+{
+    fprintf(f, "<h2>Table 7: heading control</h2>\n<p class=\"note\">PID on the SG heading, target 20&deg;, "
+               "200 s. MAE over the whole run (including the initial turn from 0&deg; to 20&deg;); MV = mean "
+               "|&Delta;&delta;| per control sample. glidesim: mean &plusmn; spread over %d seeds.</p>\n", v->seeds);
+    fprintf(f, "<table>\n<tr><th class=\"l\">cond.</th><th colspan=2>SF MAE (deg)</th><th colspan=2>SG MAE (deg)</th>"
+               "<th colspan=2>rudder MV (deg)</th></tr>\n<tr><th></th>");
+    for (int i = 0; i < 3; i++) fprintf(f, "<th>glidesim</th><th>paper</th>");
+    fprintf(f, "</tr>\n");
+    for (int c = 0; c < GS_VAL_CONDITIONS; c++) {
+        const gs_val_heading *h = &v->heading[c];
+        fprintf(f, "<tr><td class=\"l\">%c</td>", COND[c]);
+        cell(f, h->sf_mae_deg, GS_PAPER_TABLE7[c][0], "%.2f");
+        cell(f, h->sg_mae_deg, GS_PAPER_TABLE7[c][1], "%.2f");
+        cell(f, h->mv_deg, GS_PAPER_TABLE7[c][2], "%.4f");
+        fprintf(f, "</tr>\n");
+    }
+    fprintf(f, "</table>\n");
+}
+
+/* The seed-1 runs the figures show, from their summary.json. */
+static void html_runs(FILE *f, const report *r)
+{
+    fprintf(f, "<h2>The runs behind the figures</h2>\n<table>\n<tr><th class=\"l\">scene</th><th>seed</th>"
+               "<th>Hs target (m)</th><th>Hs realised (m)</th><th>SG mean u (m/s)</th><th>SF mean u (m/s)</th>"
+               "<th>tension mean (N)</th><th>tension max (N)</th><th>slack fraction</th></tr>\n");
+    for (int k = 0; k < SC_COUNT; k++) {
+        const gs_json *s = &r->runs[k].summary;
+        const gs_json *u = gs_json_get(s, "umbilical");
+        fprintf(f, "<tr><td class=\"l\"><a href=\"runs/%s/summary.json\">%s</a></td><td>%.0f</td><td>%.2f</td>"
+                   "<td>%.3f</td><td>%.3f</td><td>%.3f</td><td>%.1f</td><td>%.1f</td><td>%.3f</td></tr>\n",
+                SCENES[k], SCENES[k], gs_json_get_number(s, "seed", NAN), gs_json_get_number(s, "hs_target_m", NAN),
+                gs_json_get_number(s, "hs_realised_m", NAN), gs_json_get_number(s, "sg_speed_mean_m_s", NAN),
+                gs_json_get_number(s, "sf_speed_mean_m_s", NAN), gs_json_get_number(u, "tension_mean_n", NAN),
+                gs_json_get_number(u, "tension_max_n", NAN), gs_json_get_number(u, "slack_fraction", NAN));
+    }
+    fprintf(f, "</table>\n");
+}
+
+static int write_page(const report *r, gs_error *err)
+{
+    char path[1100];
+    snprintf(path, sizeof path, "%s/index.html", r->out);
+    gs_atomic_file af;
+    memset(&af, 0, sizeof af);
+    if (gs_atomic_open(&af, path, err)) return -1;
+    FILE *f = af.f;
+    html_head(f, r);
+    html_figures(f, 7, 8, "Longitudinal motion, condition A (Figures 7, 8)");
+    html_figures(f, 9, 11, "Turning, condition A (Figures 9&ndash;11)");
+    html_figures(f, 12, 12, "Heading control, condition A (Figure 12)");
+    html_figures(f, 13, 17, "Turning under conditions A&ndash;D (Figures 13&ndash;17)");
+    html_figures(f, 18, 19, "Heading control under conditions A&ndash;D (Figures 18, 19)");
+    html_table6(f, &r->val);
+    html_table7(f, &r->val);
+    html_figures(f, 0, 0, "More figures");
+    html_runs(f, r);
+    fprintf(f, "<p class=\"note\">Conditions (paper Table 5): A Hs 0.5 m, &omega;<sub>p</sub> 1 rad/s, no current; "
+               "B Hs 1.25 m, &omega;<sub>p</sub> 0.84 rad/s; C as B with a 0.1 m/s current along the waves; "
+               "D as B with a 0.1 m/s current at 90&deg;. Trajectories: &eta; (east) across, &xi; (north) up, "
+               "equal scales (see docs/plots.md).</p>\n</body>\n</html>\n");
+    if (ferror(f)) {
+        gs_atomic_abort(&af);
+        return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "write error");
+    }
+    return gs_atomic_commit(&af, err);
+}
+
+/* ---- command -------------------------------------------------------------- */
+
+static void on_val_progress(void *user, int done, int total, const char *what)
+{
+    (void)total;
+    (void)what;
+    gs_progress_update((gs_progress *)user, done);
+}
+
+static int is_dir(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static int fail(report *r, const gs_error *err)
+{
+    (void)r;
+    gs_cli_print_error(err);
+    return gs_cli_exit_status(err);
+}
+
+static int report_make(report *r, gs_error *err)
+{
+    char dir[1100];
+    snprintf(dir, sizeof dir, "%s/figures", r->out);
+    if (gs_make_dirs(dir, err)) return -1;
+    for (int k = 0; k < SC_COUNT; k++)
+        if (run_scene(r, k, err)) return -1;
+    gs_progress_desc fd = {.label = "report: figures", .unit = "figures", .total = N_FIGS, .quiet = r->quiet};
+    gs_progress fp = gs_progress_make(&fd);
+    for (int i = 0; i < N_FIGS; i++) {
+        if (draw_figure(r, &FIGS[i], err)) {
+            gs_progress_finish(&fp, 0);
+            return -1;
+        }
+        gs_progress_update(&fp, i + 1);
+    }
+    gs_progress_finish(&fp, 1);
+    gs_progress_desc vd = {.label = "report: validation", .unit = "runs", .total = r->seeds * 9.0, .quiet = r->quiet};
+    gs_progress vp = gs_progress_make(&vd);
+    int rc = gs_validation_run(&r->val, r->scene_dir, r->seeds, on_val_progress, &vp, err);
+    gs_progress_finish(&vp, rc == 0);
+    if (rc) return -1;
+    return write_page(r, err);
+}
+
+int gs_cmd_report(int argc, char **argv)
+{
+    const char *seeds_s = NULL, *scenes = NULL;
+    const gs_cli_option opts[] = {
+        {"--seeds", "N", "seeds per scene for Tables 6 and 7 (default 8, as docs/validation.md)", &seeds_s, NULL},
+        {"--scenes", "DIR", "the paper's scenes (default scenes/paper, else the source tree's)", &scenes, NULL},
+        {NULL, NULL, NULL, NULL, NULL},
+    };
+    const gs_cli_desc desc = {
+        .command = "report",
+        .summary = "Runs the paper's scenes (longitudinal, turning and heading control under\n"
+                   "conditions A-D), draws every figure for them (SVG, PDF, PNG) and writes\n"
+                   "DIR/index.html (works offline) with the Table 6 / Table 7 comparison.",
+        .details = "Output: DIR/index.html, DIR/figures/, DIR/runs/<scene>/ (default DIR: out/report).",
+        .options = opts,
+        .no_scene = 1,
+    };
+    gs_cli cli;
+    int rc = gs_cli_parse(&cli, &desc, argc, argv);
+    if (rc == GS_CLI_DONE) return 0;
+    if (rc != GS_CLI_OK) return 2;
+    report *r = calloc(1, sizeof *r);
+    if (!r) return 1;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    snprintf(r->out, sizeof r->out, "%s", cli.out_dir ? cli.out_dir : "out/report");
+    r->quiet = cli.quiet;
+    char *end = NULL;
+    long seeds = seeds_s ? strtol(seeds_s, &end, 10) : 8;
+    int status = 0;
+    if (seeds_s && (*end || seeds < 1 || seeds > GS_VAL_SEEDS_MAX)) {
+        fprintf(stderr, "glidesim: --seeds: must be a whole number 1..%d, got '%s'\n", GS_VAL_SEEDS_MAX, seeds_s);
+        status = 2;
+    }
+    r->seeds = (int)seeds;
+    if (scenes) snprintf(r->scene_dir, sizeof r->scene_dir, "%s", scenes);
+    else if (is_dir("scenes/paper")) snprintf(r->scene_dir, sizeof r->scene_dir, "scenes/paper");
+    else snprintf(r->scene_dir, sizeof r->scene_dir, "%s/scenes/paper", GLIDESIM_SOURCE_DIR);
+    if (status == 0 && !is_dir(r->scene_dir)) {
+        fprintf(stderr, "glidesim: %s: no such folder of scenes (see --scenes)\n", r->scene_dir);
+        status = 2;
+    }
+    if (status == 0 && report_make(r, &err)) status = fail(r, &err);
+    if (status == 0 && !r->quiet) fprintf(stderr, "glidesim: wrote %s/index.html\n", r->out);
+    for (int k = 0; k < SC_COUNT; k++)
+        if (r->loaded[k]) gs_run_data_free(&r->runs[k]);
+    free(r);
+    gs_cli_free(&cli);
+    gs_plot_shutdown();
+    return status;
+}
