@@ -562,6 +562,11 @@ static void save_failure(const golden_opts *o, const char *name, const char *ref
     if (gs_image_save_png(img, new_path, NULL, &err)) print_err(&err);
     if (!gs_image_load_png(&ref, ref_path, NULL)) {
         if (!gs_image_compare(&ref, img, NULL, &r, &diff, NULL)) {
+            printf("    against %s: %ld pixels changed, %ld beyond %g", ref_path, r.changed_pixels, r.diff_pixels,
+                   r.threshold);
+            if (r.diff_pixels)
+                printf(" in x %d..%d, y %d..%d", r.bbox_x0, r.bbox_x1, r.bbox_y0, r.bbox_y1);
+            printf("; largest %.3f at (%d,%d)\n", r.max_distance, r.max_x, r.max_y);
             if (gs_image_save_png(&diff, diff_path, NULL, &err)) print_err(&err);
             gs_image_free(&diff);
         }
@@ -670,6 +675,9 @@ static int case_check(const char *name, const golden_opts *o)
     if (!rc) rc = check_frames(o, name, &b, &gr, exact);
     golden_render_free(&gr);
     printf("golden %s: %s\n", name, rc ? "FAIL" : "pass");
+    if (rc == 1 && !o->mutation)
+        printf("  if the change is intended, look at the frames, then: glidesim golden --update %s\n"
+               "  and commit %s/%s with the change that explains it\n", name, o->dir, name);
     return rc;
 }
 
@@ -766,8 +774,9 @@ static int parse_golden_args(int argc, char **argv, golden_opts *o)
             o->cases[o->ncases++] = a;
         }
     }
-    if (o->update && (o->mutation || o->force_tolerant || o->require_exact)) {
-        fprintf(stderr, "glidesim golden: --update cannot be combined with --mutate, --tolerant or --exact\n");
+    if (o->update && (o->mutation || o->force_tolerant || o->require_exact || o->nsets)) {
+        fprintf(stderr, "glidesim golden: --update cannot be combined with --mutate, --set, --tolerant or --exact "
+                        "(a baseline is made from the case's scene.yaml as it is)\n");
         return -1;
     }
     return 0;
