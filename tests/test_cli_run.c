@@ -1,9 +1,8 @@
 /* test_cli_run: `glidesim run` as a user runs it. A short turning_B gives
  * exit 0, the exact CSV header, duration/output_period + 1 rows, the
  * scheduled rudder in every row and a valid summary.json; the same seed
- * gives byte-identical files and another seed different ones; bad input
- * exits 2 with file:line: key: message and creates nothing; a diverging run
- * exits 1 and leaves only timeseries.partial.csv. */
+ * gives byte-identical files and another seed different ones; outputs
+ * replace old ones whole. (Failures: test_cli_errors.c.) */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
@@ -31,11 +30,6 @@ static void expect_status(const cli_result *r, int status)
         fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
 }
 
-static void expect_stderr(const cli_result *r, const char *text)
-{
-    if (!strstr(r->err, text)) fail_msg("stderr lacks '%s':\n%s", text, r->err);
-}
-
 static char *read_in(const char *dir, const char *name, size_t *len)
 {
     char path[1200];
@@ -45,10 +39,11 @@ static char *read_in(const char *dir, const char *name, size_t *len)
     return s;
 }
 
-/* Runs a short turning_B into dir with extra --set arguments. */
-static cli_result run_short(const char *dir, const char *extra_set)
+/* Runs a short turning_B (duration as "sim.duration_s=N") into dir, with
+ * one more --set if extra_set is not NULL. */
+static cli_result run_short(const char *dir, const char *duration, const char *extra_set)
 {
-    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=20", "-o", dir, "--quiet",
+    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", duration, "-o", dir, "--quiet",
                           extra_set ? "--set" : NULL, extra_set, NULL};
     return cli_run(NULL, args);
 }
@@ -66,7 +61,7 @@ static void test_run_short_scene(void **state)
     (void)state;
     char dir[1024];
     cli_fresh_dir("short", dir, sizeof dir);
-    cli_result r = run_short(dir, NULL);
+    cli_result r = run_short(dir, "sim.duration_s=20", NULL);
     expect_status(&r, 0);
     assert_string_equal(r.err, "");          /* --quiet */
     cli_result_free(&r);
@@ -125,13 +120,13 @@ static void test_same_seed_same_bytes(void **state)
     cli_fresh_dir("seed_a", a, sizeof a);
     cli_fresh_dir("seed_b", b, sizeof b);
     cli_fresh_dir("seed_c", c, sizeof c);
-    cli_result r = run_short(a, NULL);
+    cli_result r = run_short(a, "sim.duration_s=10", NULL);
     expect_status(&r, 0);
     cli_result_free(&r);
-    r = run_short(b, NULL);
+    r = run_short(b, "sim.duration_s=10", NULL);
     expect_status(&r, 0);
     cli_result_free(&r);
-    r = run_short(c, "sim.seed=2");
+    r = run_short(c, "sim.duration_s=10", "sim.seed=2");
     expect_status(&r, 0);
     cli_result_free(&r);
     size_t la, lb, lc;
@@ -160,68 +155,6 @@ static void test_default_output_dir(void **state)
     assert_true(cli_path_exists(csv));
 }
 
-static void test_bad_scene_creates_nothing(void **state)
-{
-    (void)state;
-    char dir[1024], scene[1100], out[1100];
-    cli_fresh_dir("bad", dir, sizeof dir);
-    snprintf(scene, sizeof scene, "%s/bad.yaml", dir);
-    FILE *f = fopen(scene, "wb");
-    assert_non_null(f);
-    fputs("sim:\n  duration_s: 10\nsea:\n  hs_m: -1\n  peak_period_s: 7\n", f);
-    fclose(f);
-    snprintf(out, sizeof out, "%s/out", dir);
-
-    const char *bad_file[] = {"run", scene, "-o", out, NULL};
-    cli_result r = cli_run(NULL, bad_file);
-    expect_status(&r, 2);
-    expect_stderr(&r, "glidesim: ");
-    expect_stderr(&r, "bad.yaml:4: sea.hs_m: must be in [0, 20], got -1");
-    cli_result_free(&r);
-    assert_false(cli_path_exists(out));
-
-    const char *bad_set[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sea.hs_mm=1", "-o", out, NULL};
-    r = cli_run(NULL, bad_set);
-    expect_status(&r, 2);
-    expect_stderr(&r, "glidesim: --set: sea.hs_mm: unknown key (did you mean sea.hs_m?)");
-    cli_result_free(&r);
-    assert_false(cli_path_exists(out));
-
-    const char *missing[] = {"run", "no/such/scene.yaml", "-o", out, NULL};
-    r = cli_run(NULL, missing);
-    expect_status(&r, 2);
-    expect_stderr(&r, "no/such/scene.yaml: cannot read");
-    cli_result_free(&r);
-    assert_false(cli_path_exists(out));
-
-    const char *bad_option[] = {"run", "scenes/paper/turning_B.yaml", "--frobnicate", "-o", out, NULL};
-    r = cli_run(NULL, bad_option);
-    expect_status(&r, 2);
-    expect_stderr(&r, "unknown option '--frobnicate'");
-    cli_result_free(&r);
-    assert_false(cli_path_exists(out));
-}
-
-static void test_divergence_writes_nothing(void **state)
-{
-    (void)state;
-    char dir[1024];
-    cli_fresh_dir("diverge", dir, sizeof dir);
-    /* The umbilical spring (5e5 N/m on ~100 kg, omega ~ 70 rad/s) puts
-     * omega*dt = 7 at dt = 0.1 s, beyond RK4's stability limit of ~2.8. */
-    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=5", "--set", "sim.dt_s=0.1",
-                          "-o", dir, "-q", NULL};
-    cli_result r = cli_run(NULL, args);
-    expect_status(&r, 1);
-    expect_stderr(&r, "diverged");
-    cli_result_free(&r);
-    /* Only the partial rows, under a name that says so. */
-    assert_int_equal(cli_dir_count(dir), 1);
-    char *partial = read_in(dir, "timeseries.partial.csv", NULL);
-    assert_true(!strncmp(partial, HEADER, strlen(HEADER)));
-    free(partial);
-}
-
 static void test_replaces_old_outputs(void **state)
 {
     (void)state;
@@ -232,7 +165,7 @@ static void test_replaces_old_outputs(void **state)
     assert_non_null(f);
     fputs("old\n", f);
     fclose(f);
-    cli_result r = run_short(dir, "sim.duration_s=1");
+    cli_result r = run_short(dir, "sim.duration_s=1", NULL);
     expect_status(&r, 0);
     cli_result_free(&r);
     char *csv = read_in(dir, "timeseries.csv", NULL);
@@ -241,47 +174,13 @@ static void test_replaces_old_outputs(void **state)
     assert_int_equal(cli_dir_count(dir), 2);
 }
 
-static void test_version_and_help(void **state)
-{
-    (void)state;
-    const char *version[] = {"--version", NULL};
-    cli_result r = cli_run(NULL, version);
-    expect_status(&r, 0);
-    assert_string_equal(r.out, "glidesim " GLIDESIM_VERSION "\n");
-    cli_result_free(&r);
-
-    const char *help[] = {"--help", NULL};
-    r = cli_run(NULL, help);
-    expect_status(&r, 0);
-    assert_non_null(strstr(r.out, "  run "));
-    cli_result_free(&r);
-
-    const char *run_help[] = {"run", "--help", NULL};
-    r = cli_run(NULL, run_help);
-    expect_status(&r, 0);
-    assert_non_null(strstr(r.out, "usage: glidesim run SCENE"));
-    assert_non_null(strstr(r.out, "--set KEY.PATH=VALUE"));
-    assert_non_null(strstr(r.out, "-o, --output DIR"));
-    assert_non_null(strstr(r.out, "--quiet"));
-    cli_result_free(&r);
-
-    const char *nothing[] = {"run", NULL};
-    r = cli_run(NULL, nothing);
-    expect_status(&r, 2);
-    expect_stderr(&r, "missing SCENE");
-    cli_result_free(&r);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_run_short_scene),
         cmocka_unit_test(test_same_seed_same_bytes),
         cmocka_unit_test(test_default_output_dir),
-        cmocka_unit_test(test_bad_scene_creates_nothing),
-        cmocka_unit_test(test_divergence_writes_nothing),
         cmocka_unit_test(test_replaces_old_outputs),
-        cmocka_unit_test(test_version_and_help),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

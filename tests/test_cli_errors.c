@@ -1,0 +1,145 @@
+/* test_cli_errors: `glidesim run` on bad input exits 2 with
+ * "glidesim: FILE:LINE: KEY: message" and creates nothing; a diverging run
+ * exits 1 and leaves only timeseries.partial.csv; --version and --help
+ * exit 0. */
+#define _POSIX_C_SOURCE 200809L
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "cli_test_util.h"
+
+/* Written out here, not taken from app/output_csv.c: it is the interface. */
+static const char HEADER[] =
+    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
+    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
+    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
+    "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
+
+static void expect_status(const cli_result *r, int status)
+{
+    if (r->status != status)
+        fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
+}
+
+static void expect_stderr(const cli_result *r, const char *text)
+{
+    if (!strstr(r->err, text)) fail_msg("stderr lacks '%s':\n%s", text, r->err);
+}
+
+static char *read_in(const char *dir, const char *name, size_t *len)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    char *s = cli_read_file(path, len);
+    if (!s) fail_msg("cannot read %s", path);
+    return s;
+}
+
+static void test_bad_scene_creates_nothing(void **state)
+{
+    (void)state;
+    char dir[1024], scene[1100], out[1100];
+    cli_fresh_dir("bad", dir, sizeof dir);
+    snprintf(scene, sizeof scene, "%s/bad.yaml", dir);
+    FILE *f = fopen(scene, "wb");
+    assert_non_null(f);
+    fputs("sim:\n  duration_s: 10\nsea:\n  hs_m: -1\n  peak_period_s: 7\n", f);
+    fclose(f);
+    snprintf(out, sizeof out, "%s/out", dir);
+
+    const char *bad_file[] = {"run", scene, "-o", out, NULL};
+    cli_result r = cli_run(NULL, bad_file);
+    expect_status(&r, 2);
+    expect_stderr(&r, "glidesim: ");
+    expect_stderr(&r, "bad.yaml:4: sea.hs_m: must be in [0, 20], got -1");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+
+    const char *bad_set[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sea.hs_mm=1", "-o", out, NULL};
+    r = cli_run(NULL, bad_set);
+    expect_status(&r, 2);
+    expect_stderr(&r, "glidesim: --set: sea.hs_mm: unknown key (did you mean sea.hs_m?)");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+
+    const char *missing[] = {"run", "no/such/scene.yaml", "-o", out, NULL};
+    r = cli_run(NULL, missing);
+    expect_status(&r, 2);
+    expect_stderr(&r, "no/such/scene.yaml: cannot read");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+
+    const char *bad_option[] = {"run", "scenes/paper/turning_B.yaml", "--frobnicate", "-o", out, NULL};
+    r = cli_run(NULL, bad_option);
+    expect_status(&r, 2);
+    expect_stderr(&r, "unknown option '--frobnicate'");
+    cli_result_free(&r);
+    assert_false(cli_path_exists(out));
+}
+
+static void test_divergence_writes_nothing(void **state)
+{
+    (void)state;
+    char dir[1024];
+    cli_fresh_dir("diverge", dir, sizeof dir);
+    /* The umbilical spring (5e5 N/m on ~100 kg, omega ~ 70 rad/s) puts
+     * omega*dt = 7 at dt = 0.1 s, beyond RK4's stability limit of ~2.8. */
+    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=5", "--set", "sim.dt_s=0.1",
+                          "-o", dir, "-q", NULL};
+    cli_result r = cli_run(NULL, args);
+    expect_status(&r, 1);
+    expect_stderr(&r, "diverged");
+    cli_result_free(&r);
+    /* Only the partial rows, under a name that says so. */
+    assert_int_equal(cli_dir_count(dir), 1);
+    char *partial = read_in(dir, "timeseries.partial.csv", NULL);
+    assert_true(!strncmp(partial, HEADER, strlen(HEADER)));
+    free(partial);
+}
+
+static void test_version_and_help(void **state)
+{
+    (void)state;
+    const char *version[] = {"--version", NULL};
+    cli_result r = cli_run(NULL, version);
+    expect_status(&r, 0);
+    assert_string_equal(r.out, "glidesim " GLIDESIM_VERSION "\n");
+    cli_result_free(&r);
+
+    const char *help[] = {"--help", NULL};
+    r = cli_run(NULL, help);
+    expect_status(&r, 0);
+    assert_non_null(strstr(r.out, "  run "));
+    cli_result_free(&r);
+
+    const char *run_help[] = {"run", "--help", NULL};
+    r = cli_run(NULL, run_help);
+    expect_status(&r, 0);
+    assert_non_null(strstr(r.out, "usage: glidesim run SCENE"));
+    assert_non_null(strstr(r.out, "--set KEY.PATH=VALUE"));
+    assert_non_null(strstr(r.out, "-o, --output DIR"));
+    assert_non_null(strstr(r.out, "--quiet"));
+    cli_result_free(&r);
+
+    const char *nothing[] = {"run", NULL};
+    r = cli_run(NULL, nothing);
+    expect_status(&r, 2);
+    expect_stderr(&r, "missing SCENE");
+    cli_result_free(&r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_scene_creates_nothing),
+        cmocka_unit_test(test_divergence_writes_nothing),
+        cmocka_unit_test(test_version_and_help),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
