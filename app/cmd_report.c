@@ -264,14 +264,22 @@ static void html_figures(FILE *f, int paper_lo, int paper_hi, const char *title)
         if (FIGS[i].paper_fig >= paper_lo && FIGS[i].paper_fig <= paper_hi) html_figure(f, &FIGS[i]);
 }
 
-static void cell(FILE *f, gs_val_stat s, double paper, const char *fmt)
+/* ours as mean +- spread, then the paper's value as the paper prints it;
+ * fmt may ask for a sign ("%+.3f"), which the spread does not get */
+static void cell_p(FILE *f, gs_val_stat s, double paper, const char *fmt, const char *paper_fmt)
 {
-    char a[64], b[64], c[64];
+    char a[64], b[64], c[64], spread_fmt[16];
+    size_t k = 0;
+    for (const char *p = fmt; *p && k + 1 < sizeof spread_fmt; p++)
+        if (*p != '+') spread_fmt[k++] = *p;
+    spread_fmt[k] = '\0';
     snprintf(a, sizeof a, fmt, s.mean);
-    snprintf(b, sizeof b, fmt, s.spread);
-    snprintf(c, sizeof c, fmt, paper);
+    snprintf(b, sizeof b, spread_fmt, s.spread);
+    snprintf(c, sizeof c, paper_fmt, paper);
     fprintf(f, "<td>%s &plusmn; %s</td><td class=\"paper\">%s</td>", a, b, c);
 }
+
+static void cell(FILE *f, gs_val_stat s, double paper, const char *fmt) { cell_p(f, s, paper, fmt, fmt); }
 
 static void html_table6(FILE *f, const gs_validation *v)
 {
@@ -317,7 +325,7 @@ static void html_table7(FILE *f, const gs_validation *v)
         fprintf(f, "<tr><td class=\"l\">%c</td>", COND[c]);
         cell(f, h->sf_mae_deg, GS_PAPER_TABLE7[c][0], "%.2f");
         cell(f, h->sg_mae_deg, GS_PAPER_TABLE7[c][1], "%.2f");
-        cell(f, h->mv_deg, GS_PAPER_TABLE7[c][2], "%.4f");
+        cell_p(f, h->mv_deg, GS_PAPER_TABLE7[c][2], "%.4f", "%.3f");
         fprintf(f, "</tr>\n");
     }
     fprintf(f, "</table>\n");

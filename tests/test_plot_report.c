@@ -81,12 +81,12 @@ static void test_report_page(void **state)
         if (!strstr(html, want)) fail_msg("no %s in the page", want);
     }
     /* the paper's numbers are beside ours: Table 6 condition A +20 deg
-     * (u 0.162, u std 0.084), Table 7 condition D (SF MAE 1.67, MV 0.048),
+     * (u 0.162, u std 0.084), Table 7 condition D (SF MAE 1.67, MV 0.048 as printed),
      * the longitudinal 0.161 m/s */
     assert_non_null(strstr(html, "<td class=\"paper\">0.162</td>"));
     assert_non_null(strstr(html, "<td class=\"paper\">0.084</td>"));
     assert_non_null(strstr(html, "<td class=\"paper\">1.67</td>"));
-    assert_non_null(strstr(html, "<td class=\"paper\">0.0480</td>"));
+    assert_non_null(strstr(html, "<td class=\"paper\">0.048</td>"));
     assert_non_null(strstr(html, "paper 0.161 m/s"));
     /* offline: no scripts, nothing fetched from anywhere */
     assert_null(strstr(html, "<script"));
