@@ -332,8 +332,9 @@ int gs_keys_apply(const gs_keys_desc *d, const gs_ynode *map, gs_error *err)
 {
     if (map->kind != GS_YNODE_MAP) {
         if (gs_ynode_is_null(map)) return 0;
-        return gs_key_error(err, map, d->prefix && d->prefix[0] ? d->prefix : NULL,
-                            "expected a section of keys, got %s", kind_name(map));
+        char key[128] = "";
+        if (d->prefix) snprintf(key, sizeof key, "%.*s", (int)strcspn(d->prefix, "."), d->prefix);
+        return gs_key_error(err, map, key[0] ? key : NULL, "expected a section of keys, got %s", kind_name(map));
     }
     return apply_map(d, map, "", err);
 }

@@ -116,7 +116,7 @@ gs_keys_desc gs_scene_keys(gs_scene *sc)
     return d;
 }
 
-/* The node of path, or NULL; plus where to point an error about it. */
+/* An error about path: at its node if the tree has it, else at the scene. */
 static int error_at(const gs_ynode *root, const char *path, const char *scene_path, gs_error *err,
                     const char *msg)
 {
@@ -161,6 +161,15 @@ static void scene_name(const char *path, char *out, size_t size)
     out[len] = '\0';
 }
 
+/* Of two given keys, the one written last: --set values (line 0) come
+ * after the whole file. Conflicts are reported there. */
+static int is_later(const gs_ynode *a, const gs_ynode *b)
+{
+    if (a->line == 0) return 1;
+    if (b->line == 0) return 0;
+    return a->line >= b->line;
+}
+
 /* Rules that involve more than one key. */
 static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
 {
@@ -176,26 +185,29 @@ static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
     }
     const gs_ynode *wf = gs_ytree_find(root, "sea.peak_frequency_rad_s");
     const gs_ynode *tp = gs_ytree_find(root, "sea.peak_period_s");
-    if (wf && tp)
-        return gs_key_error(err, tp->line >= wf->line && wf->line ? tp : wf,
-                            tp->line >= wf->line && wf->line ? "sea.peak_period_s" : "sea.peak_frequency_rad_s",
+    if (wf && tp) {
+        int tp_later = is_later(tp, wf);
+        return gs_key_error(err, tp_later ? tp : wf, tp_later ? "sea.peak_period_s" : "sea.peak_frequency_rad_s",
                             "give sea.peak_frequency_rad_s or sea.peak_period_s, not both");
+    }
     if (sc->sim.sea.hs_m > 0 && !wf && !tp)
         return error_at(root, "sea.hs_m", path, err,
                         "a sea with hs_m > 0 needs sea.peak_frequency_rad_s or sea.peak_period_s");
 
     static const char *const modes[] = {"control.rudder_deg", "control.schedule", "control.heading_target_deg"};
     const char *given = NULL;
+    const gs_ynode *given_node = NULL;
     for (int i = 0; i < 3; i++) {
         const gs_ynode *n = gs_ytree_find(root, modes[i]);
         if (!n) continue;
         if (given) {
-            char msg[200];
-            snprintf(msg, sizeof msg, "give only one of control.rudder_deg, control.schedule and "
-                     "control.heading_target_deg (%s is given too)", given);
-            return gs_key_error(err, n, modes[i], "%s", msg);
+            int later = is_later(n, given_node);
+            return gs_key_error(err, later ? n : given_node, later ? modes[i] : given,
+                                "give only one of control.rudder_deg, control.schedule and "
+                                "control.heading_target_deg (%s is given too)", later ? given : modes[i]);
         }
         given = modes[i];
+        given_node = n;
     }
     gs_control_desc *c = &sc->sim.control;
     if (given == modes[0]) {

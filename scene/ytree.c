@@ -1,10 +1,12 @@
 /* ytree: libyaml's document API turned into gs_ynode trees; see ytree.h. */
+#define _POSIX_C_SOURCE 200809L
 #include "ytree.h"
 
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <yaml.h>
 
 /* Deep enough for any scene; also stops alias bombs ("billion laughs"). */
@@ -208,6 +210,11 @@ static gs_ynode *load(yaml_parser_t *parser, const char *origin, int from_set, g
 
 gs_ynode *gs_ytree_load_file(const char *path, gs_error *err)
 {
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot read: it is a folder, not a YAML file");
+        return NULL;
+    }
     FILE *f = fopen(path, "rb");
     if (!f) {
         gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot read: %s", strerror(errno));

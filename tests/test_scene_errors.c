@@ -84,6 +84,11 @@ static const bad_case CASES[] = {
     {"set_through_scalar", OK_SIM, "sim.duration_s.x=1", 0, "sim.duration_s.x", "not a section"},
     {"set_syntax", OK_SIM, "control.schedule=[[0,1]", 0, "control.schedule", "YAML syntax error"},
     {"set_no_key", OK_SIM, "=3", 0, "", "expected key.path=value"},
+    /* a --set that conflicts with the file is reported at the --set */
+    {"set_conflict", OK_SIM "sea:\n  hs_m: 1\n  peak_period_s: 7\n", "sea.peak_frequency_rad_s=0.8", 0,
+     "sea.peak_frequency_rad_s", "not both"},
+    {"set_mode_conflict", OK_SIM "control:\n  schedule: [[0, 5]]\n", "control.rudder_deg=3", 0, "control.rudder_deg",
+     "control.schedule is given too"},
     /* a scene that is not a map */
     {"list_scene", "- 1\n- 2\n", NULL, 1, "", "a scene must be a map"},
 };
@@ -133,6 +138,11 @@ static void test_unreadable_files(void **state)
     assert_int_equal(err.kind, GS_ERR_INPUT);
     assert_string_equal(err.file, "no/such/scene.yaml");
     assert_non_null(strstr(err.message, "cannot read"));
+
+    /* A folder is not a scene. */
+    assert_int_equal(gs_scene_load(&sc, "scenes", NULL, 0, &err), -1);
+    assert_string_equal(err.file, "scenes");
+    assert_non_null(strstr(err.message, "folder"));
 
     /* A vehicle file that does not exist is named relative to the scene. */
     assert_int_equal(scene_test_load(&sc, "missing_vehicle", OK_SIM "vehicle:\n  file: nope.yaml\n", NULL, 0,
