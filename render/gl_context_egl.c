@@ -89,7 +89,9 @@ void gs_gl_egl_free(void *impl)
         eglMakeCurrent(e->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (e->ctx != EGL_NO_CONTEXT)
             eglDestroyContext(e->dpy, e->ctx);
-        eglTerminate(e->dpy);
+        /* no eglTerminate: the display is one per process, shared by every
+         * renderer in it, and terminating it would pull the driver out from
+         * under the others */
     }
     free(e);
 }
