@@ -211,20 +211,17 @@ static void fit_equal(chart_ctx *c, double x0, double x1, double y0, double y1)
     double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
     c->xmin = xm - 0.5 * k * c->aw; c->xmax = xm + 0.5 * k * c->aw;
     c->ymin = ym - 0.5 * k * c->ah; c->ymax = ym + 0.5 * k * c->ah;
-    gs_ticks tx, ty;
-    int mx = clampi((int)(c->aw / (5.5 * c->font_pt)), 3, 10), my = clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10);
-    gs_ticks_make(c->xmin, c->xmax, mx, &tx);
-    gs_ticks_make(c->ymin, c->ymax, my, &ty);
-    /* the finer step when both axes can take it without crowding */
-    double step = fmin(tx.step, ty.step);
-    if ((c->xmax - c->xmin) / step > mx + 1 || (c->ymax - c->ymin) / step > my + 1) step = fmax(tx.step, ty.step);
+    int mx = clampi((int)(c->aw / (5.0 * c->font_pt)), 3, 10), my = clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10);
+    /* one step for both axes (square grid cells), the smallest nice one
+     * that crowds neither; the limits are fixed, so count steps inside them */
+    double step = gs_ticks_nice_step(fmax((c->xmax - c->xmin) / mx, (c->ymax - c->ymin) / my));
     gs_ticks_inside(c->xmin, c->xmax, step, &c->xt);
     gs_ticks_inside(c->ymin, c->ymax, step, &c->yt);
 }
 
 static void fit_free(chart_ctx *c, double x0, double x1, double y0, double y1)
 {
-    gs_ticks_make(x0, x1, clampi((int)(c->aw / (5.5 * c->font_pt)), 3, 10), &c->xt);
+    gs_ticks_make(x0, x1, clampi((int)(c->aw / (5.0 * c->font_pt)), 3, 10), &c->xt);
     gs_ticks_make(y0, y1, clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10), &c->yt);
     c->ymin = c->yt.first;
     c->ymax = c->yt.last;
