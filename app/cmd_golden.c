@@ -641,6 +641,11 @@ static int case_check(const char *name, const golden_opts *o)
     char path[1200], scene[1200];
     golden_baseline b;
     gs_error err = {0};
+    snprintf(scene, sizeof scene, "%s/%s/scene.yaml", o->dir, name);
+    if (access(scene, R_OK)) {
+        fprintf(stderr, "glidesim golden: no case '%s': cannot read %s\n", name, scene);
+        return 2;
+    }
     snprintf(path, sizeof path, "%s/%s/baseline.json", o->dir, name);
     if (baseline_load(path, &b, &err)) {
         print_err(&err);

@@ -229,6 +229,8 @@ static void bad_input_exits_2(void **state)
     assert_int_equal(golden(NULL, "--dir " OUT "/does-not-exist"), 2);
     assert_int_equal(golden(NULL, "--update --mutate move-float"), 2);
     assert_int_equal(golden(NULL, "--move-cm abc"), 2);
+    assert_int_equal(golden(NULL, "no_such_case"), 2);
+    assert_non_null(strstr(output, "no case 'no_such_case'"));
     mkdir(OUT "/bad", 0777);
     mkdir(OUT "/bad/broken", 0777);
     FILE *f = fopen(OUT "/bad/broken/scene.yaml", "w");
