@@ -120,10 +120,14 @@ static gs_ynode *convert(convert_ctx *c, yaml_node_t *yn, int depth, const char 
         if (!n) goto oom;
         for (yaml_node_item_t *it = yn->data.sequence.items.start; it < yn->data.sequence.items.top; it++) {
             gs_ynode *child = convert(c, yaml_document_get_node(c->doc, *it), depth + 1, path);
-            if (!child || node_append(n, NULL, 0, child)) {
+            if (!child) {
+                gs_ytree_free(n);
+                return NULL;
+            }
+            if (node_append(n, NULL, 0, child)) {
                 gs_ytree_free(child);
                 gs_ytree_free(n);
-                return child ? (gs_error_set(c->err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory"), NULL) : NULL;
+                goto oom;
             }
         }
         return n;
