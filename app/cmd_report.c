@@ -286,7 +286,8 @@ static void html_table6(FILE *f, const gs_validation *v)
     fprintf(f, "<h2>Table 6: turning motion of the SG</h2>\n<p class=\"note\">Rudder +20&deg; for 0&ndash;100 s, "
                "&minus;50&deg; for 100&ndash;200 s. glidesim: mean &plusmn; spread (standard deviation between "
                "seeds) over %d seeds; paper in grey. Yaw rate in rad/s: the paper's header says deg/s, but only "
-               "rad/s fits its turning radii and loop counts (see docs/validation.md).</p>\n", v->seeds);
+               "rad/s gives the turning radius u/r of about 3 m and the one loop per 100 s that its text "
+               "describes.</p>\n", v->seeds);
     fprintf(f, "<table>\n<tr><th class=\"l\">cond.</th><th>rudder</th><th colspan=2>u mean (m/s)</th>"
                "<th colspan=2>u std</th><th colspan=2>r mean (rad/s)</th><th colspan=2>r std</th>"
                "<th colspan=2>v mean (m/s)</th><th colspan=2>v std</th></tr>\n");
