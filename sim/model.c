@@ -65,6 +65,27 @@ static void add_ned_force(double psi, const double f_ned[3], double tau[4])
     tau[2] += f_ned[2];
 }
 
+/* The current at depth z in the body's axes. */
+static void current_in_body(const gs_model *m, const gs_body_state *b, double z, double *uc, double *vc)
+{
+    double cn, ce;
+    gs_current_velocity(&m->desc->current, z, &cn, &ce);
+    gs_ned_to_body(b->heading_rad, cn, ce, uc, vc);
+}
+
+/* All eight state rates of one body from its loads. */
+static void body_rates(const gs_body_params *p, const gs_body_state *b, double uc, double vc,
+                       const double tau[4], gs_body_state *ds)
+{
+    double acc[4];
+    gs_body_kinematics(b, ds);
+    gs_body_accelerations(p, b, uc, vc, tau, acc);
+    ds->u_m_s = acc[0];
+    ds->v_m_s = acc[1];
+    ds->w_m_s = acc[2];
+    ds->r_rad_s = acc[3];
+}
+
 static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_umbilical_forces *uf,
                       gs_body_state *ds)
 {
@@ -75,16 +96,9 @@ static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_u
     tau[2] -= p->heave_damping_n_s_m * sf->w_m_s;
     add_ned_force(sf->heading_rad, uf->f_sf_ned, tau);
     tau[3] += uf->n_sf_nm;
-    double cn, ce, uc, vc;
-    gs_current_velocity(&m->desc->current, 0.0, &cn, &ce);
-    gs_ned_to_body(sf->heading_rad, cn, ce, &uc, &vc);
-    gs_body_kinematics(sf, ds);
-    double acc[4];
-    gs_body_accelerations(&p->body, sf, uc, vc, tau, acc);
-    ds->u_m_s = acc[0];
-    ds->v_m_s = acc[1];
-    ds->w_m_s = acc[2];
-    ds->r_rad_s = acc[3];
+    double uc, vc;
+    current_in_body(m, sf, 0.0, &uc, &vc);
+    body_rates(&p->body, sf, uc, vc, tau, ds);
 }
 
 static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_umbilical_forces *uf,
@@ -94,9 +108,8 @@ static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_
     double tau[4] = {0, 0, p->wet_weight_n, 0};
     add_ned_force(sg->heading_rad, uf->f_sg_ned, tau);
     tau[3] += uf->n_sg_nm;
-    double cn, ce, uc, vc;
-    gs_current_velocity(&m->desc->current, sg->down_m, &cn, &ce);
-    gs_ned_to_body(sg->heading_rad, cn, ce, &uc, &vc);
+    double uc, vc;
+    current_in_body(m, sg, sg->down_m, &uc, &vc);
     double ur = sg->u_m_s - uc, wr = sg->w_m_s;
     double uf_r = ur, wf_r = wr;                     /* flow seen by the foils */
     if (m->desc->loads.foil_orbital_velocity && m->wf->n > 0) {
@@ -112,13 +125,7 @@ static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_
     tau[0] += fr.fx_n;
     tau[2] += fr.fz_n;
     gs_rudder_add_forces(p, ur, m->rudder_rad, tau);
-    gs_body_kinematics(sg, ds);
-    double acc[4];
-    gs_body_accelerations(&p->body, sg, uc, vc, tau, acc);
-    ds->u_m_s = acc[0];
-    ds->v_m_s = acc[1];
-    ds->w_m_s = acc[2];
-    ds->r_rad_s = acc[3];
+    body_rates(&p->body, sg, uc, vc, tau, ds);
     if (diag) {
         diag->foil_pitch_rad = fr.pitch_rad;
         diag->foil_aoa_rad = fr.aoa_rad;
