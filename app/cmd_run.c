@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "../scene/scene.h"
+#include "../sim/constants.h"
 #include "../sim/metrics.h"
 #include "../sim/sim.h"
 #include "atomic_file.h"
@@ -91,6 +92,18 @@ static void write_partial(const char *dir, const gs_record *rec, int quiet)
         fprintf(stderr, "glidesim: the rows up to t = %g s are in %s\n", rec->samples[rec->n - 1].t_s, path);
 }
 
+/* The few numbers one looks at first; the rest is in summary.json. */
+static void print_headline(const gs_scene *sc, const gs_metrics *m)
+{
+    fprintf(stderr, "%s: Hs %.2f m (target %.2f), mean surge speed SG %.3f m/s, SF %.3f m/s, "
+            "tension mean %.0f N, max %.0f N, slack %.1f%%\n",
+            sc->name, m->hs_realised_m, m->hs_target_m, m->sg_speed_mean_m_s, m->sf_speed_mean_m_s,
+            m->tension_mean_n, m->tension_max_n, 100.0 * m->slack_fraction);
+    if (m->has_heading)
+        fprintf(stderr, "%s: heading MAE SG %.2f deg, SF %.2f deg, rudder MV %.3f deg\n", sc->name,
+                m->sg_mae_rad / GS_DEG, m->sf_mae_rad / GS_DEG, m->rudder_mv_rad / GS_DEG);
+}
+
 static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
 {
     gs_error err;
@@ -129,6 +142,7 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
         } else if (!cli->quiet) {
             fprintf(stderr, "glidesim: wrote %s/timeseries.csv (%zu rows) and %s/summary.json\n", dir, rec.n,
                     dir);
+            print_headline(sc, &m);
         }
     }
     gs_record_free(&rec);
