@@ -223,6 +223,33 @@ static void test_paths_relative_to_scene(void **state)
     gs_scene_free(&sc);
 }
 
+/* The example in docs/scenes.md is a scene that loads, so the docs cannot
+ * drift from the loader unnoticed. */
+static void test_docs_example(void **state)
+{
+    (void)state;
+    FILE *f = fopen("docs/scenes.md", "rb");
+    assert_non_null(f);
+    static char doc[65536];
+    size_t n = fread(doc, 1, sizeof doc - 1, f);
+    fclose(f);
+    doc[n] = '\0';
+    char *start = strstr(doc, "```yaml\n");
+    assert_non_null(start);
+    start += 8;
+    char *end = strstr(start, "```");
+    assert_non_null(end);
+    *end = '\0';
+    gs_scene sc;
+    gs_error err;
+    int rc = scene_test_load(&sc, "docs_example", start, NULL, 0, &err);
+    if (rc) fail_msg("docs example: line %d: %s: %s", err.line, err.key, err.message);
+    assert_true(sc.sim.duration_s == 200.0);
+    assert_int_equal(sc.sim.control.schedule_len, 2);
+    assert_double_equal(sc.sim.vehicle.sg.foil_stop_rad, 27 * PI / 180, 1e-15);
+    gs_scene_free(&sc);
+}
+
 static void write_text(const char *name, const char *text)
 {
     char path[1024];
@@ -269,6 +296,7 @@ int main(void)
         cmocka_unit_test(test_shipped_scenes),
         cmocka_unit_test(test_paths_relative_to_scene),
         cmocka_unit_test(test_rao_file),
+        cmocka_unit_test(test_docs_example),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
