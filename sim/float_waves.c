@@ -38,7 +38,13 @@ static inline double small_cos(double a)
     return 1.0 - a * 0.5 * (1.0 - a * (1.0 / 12.0) * (1.0 - a * (1.0 / 30.0) * (1.0 - a * (1.0 / 56.0))));
 }
 
-__attribute__((target_clones("avx2", "default")))
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(GS_NO_TARGET_CLONES)
+#define GS_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define GS_CLONES
+#endif
+
+GS_CLONES
 static void fused_sums(const fused_in *in, fused_out *out)
 {
     v4d acc0[GS_MODES], acc1[GS_MODES], dre = {0}, dim = {0};
