@@ -171,6 +171,9 @@ static void test_shipped_scenes(void **state)
         char cond = names[i][strlen(names[i]) - 1];
         assert_true(sc.sim.sea.hs_m == (cond == 'A' ? 0.5 : 1.25));
         assert_true(sc.sim.sea.peak_frequency_rad_s == (cond == 'A' ? 1.0 : 0.84));
+        /* Head seas: waves travel toward 180 deg, the vehicle starts at 0 (docs/model.md). */
+        assert_double_equal(sc.sim.sea.direction_rad, PI, 1e-15);
+        assert_true(sc.sim.initial_heading_rad == 0.0);
         assert_true(sc.sim.current.speed_m_s == (cond == 'C' || cond == 'D' ? 0.1 : 0.0));
         if (cond == 'D') assert_double_equal(sc.sim.current.direction_rad, PI / 2, 1e-15);
         else assert_true(sc.sim.current.direction_rad == 0.0);

@@ -1,7 +1,8 @@
 # Heading keeping with the PID controller, condition C of Li, Gu & Zhu
 # (2025), Table 5:
 #   Hs 1.25 m, peak frequency 0.84 rad/s, current 0.1 m/s toward 0 deg
-#   (the paper's current "aligned with the wave direction"; see docs/model.md).
+#   (the paper's "following" current "aligned with the wave direction"; here it runs
+#   along the wave axis but against the waves, see docs/model.md, wave direction).
 # Target heading 20 deg for 200 s. Reproduces the condition-C curves of
 # Figures 18-19 and row C of Table 7 (heading MAE of SF and SG, rudder MV).
 sim:

@@ -1,6 +1,7 @@
 # Turning motion, condition C of Li, Gu & Zhu (2025), Table 5:
 #   Hs 1.25 m, peak frequency 0.84 rad/s, current 0.1 m/s toward 0 deg
-#   (the paper's current "aligned with the wave direction"; see docs/model.md).
+#   (the paper's "following" current "aligned with the wave direction"; here it runs
+#   along the wave axis but against the waves, see docs/model.md, wave direction).
 # Rudder +20 deg for 100 s, then -50 deg (the paper's Eq. 44 schedule).
 # Reproduces the condition-C curves of Figures 13-17 and row C of Table 6
 # (mean and standard deviation of u, v and yaw rate per rudder phase).
