@@ -84,13 +84,15 @@ static void mutations_fail_on_both_paths(void **state)
             snprintf(args, sizeof args, "--quiet --mutate %s %s --out %s/mutant-%s%s", mutations[m],
                      tolerant ? "--tolerant" : "", OUT, mutations[m], tolerant ? "-tolerant" : "");
             assert_int_equal(golden(NULL, args), 1);
+            /* on another identity the "exact" round takes the tolerant path too */
+            int tolerant_path = tolerant || same_identity != 1;
             for (int i = 0; i < NCASES; i++) {
                 int top = !strcmp(CASES[i], "top_turning");
                 if (top && m == 0) {
                     assert_false(case_failed(CASES[i]));
                     continue;
                 }
-                if (top && m == 1 && tolerant) continue;
+                if (top && m == 1 && tolerant_path) continue;
                 if (!case_failed(CASES[i]))
                     fail_msg("mutation %s%s was not caught in case %s:\n%s", mutations[m],
                              tolerant ? " (tolerant path)" : "", CASES[i], output);
