@@ -462,7 +462,9 @@ static long points_in_box(chart_ctx *c, double bx, double by, double bw, double 
         const gs_series *se = &c->ch->series[s];
         int pen = 0;
         double lx = 0, ly = 0;
-        for (size_t i = 0; i < se->n; i++) {
+        /* all points the axes fit, drawn or not yet: a video inset's legend
+         * then keeps its place from the first frame to the last */
+        for (size_t i = 0; i < se->n_fit; i++) {
             if (!isfinite(se->x[i]) || !isfinite(se->y[i])) { pen = 0; continue; }
             double px = map_x(c, se->x[i]), py = map_y(c, se->y[i]);
             if (se->style.width_pt > 0 && pen) count += segment_hits_box(lx, ly, px, py, bx, by, bw, bh);

@@ -79,6 +79,24 @@ typedef struct gs_plot_desc {
 int gs_plot_draw(cairo_t *cr, double width, double height, const gs_plot_desc *desc,
                  gs_error *err);
 
+/* The figure-style video layout's side panels: several figures of one run
+ * stacked in a rectangle of a frame, each drawn up to the frame's time with
+ * the axes of the whole run (so they do not jump between frames). */
+#define GS_PLOT_INSETS_MAX 4
+typedef struct gs_plot_insets_desc {
+    const gs_run_data *run;
+    double t_s;                 /* the frame's time */
+    int n_figures;              /* 0 -> trajectory, heading, tension */
+    gs_plot_figure figures[GS_PLOT_INSETS_MAX];
+    double font_size;           /* in the context's units; 0 -> from the panel height */
+    double gap;                 /* between panels; 0 -> a font size */
+    gs_plot_info *infos;        /* optional out: one per panel, in panel coordinates */
+} gs_plot_insets_desc;
+
+/* Draws the panels into [x, x+w] x [y, y+h] of cr (top to bottom). */
+int gs_plot_insets_draw(cairo_t *cr, double x, double y, double w, double h, const gs_plot_insets_desc *desc,
+                        gs_error *err);
+
 typedef struct gs_plot_file_desc {
     double width_mm, height_mm; /* 0 -> 160 x 100 */
     double dpi;                 /* PNG only; 0 -> 200 */

@@ -5,6 +5,9 @@
  * its line number instead of producing a plausible-looking wrong figure. */
 #include "run_data.h"
 
+#include "constants.h"
+#include "record.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -245,6 +248,49 @@ int gs_run_data_load(gs_run_data *run, const char *dir, gs_error *err)
     }
     if (rc) gs_run_data_free(run);
     return rc;
+}
+
+static void put_body(gs_run_data *r, size_t i, int base, const gs_body_state *b)
+{
+    r->col[base + 0][i] = b->north_m;
+    r->col[base + 1][i] = b->east_m;
+    r->col[base + 2][i] = b->down_m;
+    r->col[base + 3][i] = b->heading_rad / GS_DEG;
+    r->col[base + 4][i] = b->u_m_s;
+    r->col[base + 5][i] = b->v_m_s;
+    r->col[base + 6][i] = b->w_m_s;
+    r->col[base + 7][i] = b->r_rad_s / GS_DEG;
+}
+
+int gs_run_data_from_record(gs_run_data *run, const gs_record *rec, const char *name, gs_error *err)
+{
+    memset(run, 0, sizeof *run);
+    run->sf_mae_deg = run->sg_mae_deg = NAN;
+    copy_str(run->name, sizeof run->name, name ? name : "run");
+    copy_str(run->dir, sizeof run->dir, run->name);
+    if (!rec || rec->n == 0) return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL, "the record has no samples");
+    if (alloc_columns(run, rec->n)) {
+        gs_run_data_free(run);
+        return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+    }
+    for (size_t i = 0; i < rec->n; i++) {
+        const gs_sample *s = &rec->samples[i];
+        run->col[GS_COL_T][i] = s->t_s;
+        put_body(run, i, GS_COL_SF_NORTH, &s->sf);
+        put_body(run, i, GS_COL_SG_NORTH, &s->sg);
+        run->col[GS_COL_RUDDER][i] = s->rudder_rad / GS_DEG;
+        run->col[GS_COL_FOIL_PITCH][i] = s->foil_pitch_rad / GS_DEG;
+        run->col[GS_COL_TENSION][i] = s->tension_n;
+        run->col[GS_COL_WAVE_SF][i] = s->wave_elevation_sf_m;
+        run->col[GS_COL_FOIL_AOA][i] = s->foil_aoa_rad / GS_DEG;
+        run->col[GS_COL_FOIL_THRUST][i] = s->foil_thrust_n;
+        run->col[GS_COL_WAVE_REF][i] = s->wave_elevation_ref_m;
+        run->col[GS_COL_HEADING_TARGET][i] = s->heading_target_rad / GS_DEG;
+        if (isfinite(s->heading_target_rad)) run->has_heading_target = 1;
+    }
+    run->n = rec->n;
+    for (int c = 0; c < GS_COL_COUNT; c++) run->has_col[c] = 1;
+    return 0;
 }
 
 void gs_run_data_free(gs_run_data *run)

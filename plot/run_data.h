@@ -42,6 +42,11 @@ int gs_run_data_load(gs_run_data *run, const char *dir, gs_error *err);
 /* Parses CSV text (file is only used in messages). */
 int gs_run_data_parse_csv(gs_run_data *run, const char *text, size_t len, const char *file,
                           gs_error *err);
+/* A run still in memory (the renderer's record) as run data, converted as
+ * timeseries.csv does (degrees, deg/s); no summary, so the MAE fields are
+ * NaN. Needs at least one sample. */
+struct gs_record;
+int gs_run_data_from_record(gs_run_data *run, const struct gs_record *rec, const char *name, gs_error *err);
 void gs_run_data_free(gs_run_data *run);
 
 #endif
