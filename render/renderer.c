@@ -218,7 +218,7 @@ static int pose_bodies(gs_renderer *r, const gs_wave_field *wf, const gs_sample 
     gs_ned_to_gl(s->sg.north_m, s->sg.east_m, s->sg.down_m, pos);
     heading_fwd(s->sg.heading_rad, fwd);
     body_matrix(pos, eye, fwd, flat_up, m);
-    set_item(&items[n++], GS_MODEL_GLIDER_FRAME, m, 0.80f, 0.82f, 0.84f, 50.0f);
+    set_item(&items[n++], GS_MODEL_GLIDER_FRAME, m, 0.35f, 0.37f, 0.40f, 50.0f);
     /* six pairs of foils along the frame, at the simulated pitch */
     for (int k = 0; k < 6; k++) {
         for (int side = -1; side <= 1; side += 2) {
@@ -227,7 +227,7 @@ static int pose_bodies(gs_renderer *r, const gs_wave_field *wf, const gs_sample 
             glm_rotate_y(part, (float)s->foil_pitch_rad, part);
             if (side < 0)
                 glm_scale(part, (vec3){1.0f, -1.0f, 1.0f});
-            set_item(&items[n++], GS_MODEL_GLIDER_FOIL, part, 0.95f, 0.78f, 0.10f, 40.0f);
+            set_item(&items[n++], GS_MODEL_GLIDER_FOIL, part, 0.92f, 0.92f, 0.88f, 40.0f);
         }
     }
     glm_mat4_copy(m, part);
@@ -270,8 +270,8 @@ static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[
         double u = (double)k / GS_TUBE_SEGMENTS, bow = 4.0 * sag * u * (1.0 - u);
         for (int i = 0; i < 3; i++) t->centre[k][i] = (float)(a[i] + u * ch[i] + bow * dir[i] - eye[i]);
     }
-    /* drawn at 8 cm so a 2 cm cable stays visible at report sizes */
-    t->radius_m = 0.04f;
+    /* drawn 10 cm thick so a 2 cm cable stays visible at report sizes */
+    t->radius_m = 0.05f;
     if (slack) {
         t->color[0] = 0.95f, t->color[1] = 0.95f, t->color[2] = 0.95f;
         t->color2[0] = 1.0f, t->color2[1] = 0.55f, t->color2[2] = 0.1f;
@@ -321,7 +321,11 @@ int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *
 
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     glViewport(0, 0, w, h);
-    glClearColor(0, 0, 0, 1);
+    /* WATER_DEEP of shaders/common.glsl (under water: its darker half) */
+    if (r->cam.eye_gl[1] < 0.0)
+        glClearColor(0.012f, 0.078f, 0.12f, 1.0f);
+    else
+        glClearColor(0.02f, 0.13f, 0.20f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gs_scene_gl_draw(&r->gl, &r->cam, items, n, &tube, trail ? r->trail_gl : NULL, trail);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);

@@ -220,19 +220,9 @@ static void upload_tube(const gs_scene_gl *g, const gs_tube *t)
 void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *items, int nitems,
                       const gs_tube *tube, const float *trail, int trail_points)
 {
-    /* sky / background */
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
+    /* opaque bodies; the frame was cleared to the deep-water colour, which
+     * is what shows through the sea where nothing lies beneath it */
     glDisable(GL_BLEND);
-    set_common(g, g->prog_sky, cam);
-    mat4 inv;
-    glm_mat4_inv((vec4 *)cam->view_proj, inv);
-    glUniformMatrix4fv(glGetUniformLocation(g->prog_sky, "u_inv_view_proj"), 1, GL_FALSE,
-                       (const float *)inv);
-    glBindVertexArray(g->vao_empty);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-
-    /* opaque bodies */
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -270,6 +260,19 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
     glBindVertexArray(g->sea_vao);
     glDrawElements(GL_TRIANGLES, g->sea_index_count, GL_UNSIGNED_INT, 0);
     glDisable(GL_BLEND);
+
+    /* sky / background: only where nothing was drawn (depth still 1) */
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    set_common(g, g->prog_sky, cam);
+    mat4 inv;
+    glm_mat4_inv((vec4 *)cam->view_proj, inv);
+    glUniformMatrix4fv(glGetUniformLocation(g->prog_sky, "u_inv_view_proj"), 1, GL_FALSE,
+                       (const float *)inv);
+    glBindVertexArray(g->vao_empty);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
 
     /* the float's track, over everything (plan view) */
     if (trail && trail_points > 1) {

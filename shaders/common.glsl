@@ -14,10 +14,16 @@ const vec3 WATER_DEEP = vec3(0.02, 0.13, 0.20);
 const vec3 WATER_SCATTER = vec3(0.05, 0.30, 0.36);
 const float WATER_SIGMA = 0.035;  // 1/m: clear ocean water, glider visible at 7 m depth
 
+// the gradient alone, without the sun: cheap enough for every sea fragment
+vec3 sky_gradient(vec3 d)
+{
+    float up = clamp(d.y, 0.0, 1.0);
+    return mix(SKY_HAZE, SKY_ZENITH, sqrt(up * (2.0 - up)));
+}
+
 vec3 sky_colour(vec3 d)
 {
-    float up = max(d.y, 0.0);
-    vec3 c = mix(SKY_HAZE, SKY_ZENITH, pow(up, 0.55));
+    vec3 c = sky_gradient(d);
     float s = max(dot(d, u_sun_dir), 0.0);
     c += vec3(1.0, 0.92, 0.75) * (0.25 * pow(s, 8.0) + 6.0 * pow(s, 2000.0));
     if (d.y < 0.0)

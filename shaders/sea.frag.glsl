@@ -11,10 +11,11 @@ vec4 from_above(vec3 n, vec3 v, float dist)
     if (dot(n, v) < 0.02)
         n = normalize(n + v * (0.02 - dot(n, v)));
     float cosv = clamp(dot(n, v), 0.0, 1.0);
-    float fres = 0.02 + 0.98 * pow(1.0 - cosv, 5.0);
+    float m = 1.0 - cosv, m2 = m * m;
+    float fres = 0.02 + 0.98 * m2 * m2 * m;   // Schlick, water n = 1.33
     vec3 r = reflect(-v, n);
     r.y = abs(r.y);
-    vec3 refl = sky_colour(r);
+    vec3 refl = sky_gradient(r);
     float sun = max(dot(n, u_sun_dir), 0.0);
     // light scattered back out of the water: brighter on slopes facing the
     // sun and on crests, which is what makes the swell readable

@@ -1,5 +1,6 @@
-// sky.vert: one full-screen triangle; the fragment shader turns each pixel
-// into a view direction.
+// sky.vert: one full-screen triangle at the far plane, drawn last with
+// depth test LEQUAL, so only pixels nothing else covered are shaded (the sky
+// is the most expensive fragment on llvmpipe per pixel it is not needed).
 uniform mat4 u_inv_view_proj;
 out vec3 v_dir;
 void main()
