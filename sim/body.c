@@ -3,23 +3,30 @@
 
 #include <math.h>
 
-void gs_ned_to_body(double psi, double n, double e, double *x, double *y)
+#include "detmath.h"
+
+gs_heading gs_heading_make(double psi)
 {
-    double c = cos(psi), s = sin(psi);
-    *x = c * n + s * e;
-    *y = -s * n + c * e;
+    gs_heading h;
+    gs_sincos(psi, &h.s, &h.c);
+    return h;
 }
 
-void gs_body_to_ned(double psi, double x, double y, double *n, double *e)
+void gs_ned_to_body(gs_heading h, double n, double e, double *x, double *y)
 {
-    double c = cos(psi), s = sin(psi);
-    *n = c * x - s * y;
-    *e = s * x + c * y;
+    *x = h.c * n + h.s * e;
+    *y = -h.s * n + h.c * e;
 }
 
-void gs_body_kinematics(const gs_body_state *s, gs_body_state *ds)
+void gs_body_to_ned(gs_heading h, double x, double y, double *n, double *e)
 {
-    gs_body_to_ned(s->heading_rad, s->u_m_s, s->v_m_s, &ds->north_m, &ds->east_m);
+    *n = h.c * x - h.s * y;
+    *e = h.s * x + h.c * y;
+}
+
+void gs_body_kinematics(const gs_body_state *s, gs_heading h, gs_body_state *ds)
+{
+    gs_body_to_ned(h, s->u_m_s, s->v_m_s, &ds->north_m, &ds->east_m);
     ds->down_m = s->w_m_s;
     ds->heading_rad = s->r_rad_s;
 }

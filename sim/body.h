@@ -11,12 +11,18 @@
 #include "record.h"
 #include "vehicle.h"
 
-/* Position and heading rates from the body-frame velocities. */
-void gs_body_kinematics(const gs_body_state *s, gs_body_state *ds);
+/* cos and sin of a body's heading, computed once per right-hand side. */
+typedef struct gs_heading {
+    double c, s;
+} gs_heading;
+gs_heading gs_heading_make(double psi_rad);
 
-/* The current (NED) in body axes at heading psi. */
-void gs_ned_to_body(double psi_rad, double n, double e, double *x, double *y);
-void gs_body_to_ned(double psi_rad, double x, double y, double *n, double *e);
+/* Position and heading rates from the body-frame velocities. */
+void gs_body_kinematics(const gs_body_state *s, gs_heading h, gs_body_state *ds);
+
+/* Horizontal vectors between NED and body axes. */
+void gs_ned_to_body(gs_heading h, double n, double e, double *x, double *y);
+void gs_body_to_ned(gs_heading h, double x, double y, double *n, double *e);
 
 /* Accelerations (u', v', w', r') given external loads tau (X, Y, Z, N; body
  * axes, restoring included by the caller) and the current (uc, vc) in body axes. */

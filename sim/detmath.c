@@ -4,6 +4,7 @@
  * below 1e-17 on the reduced interval. */
 #include "detmath.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -203,3 +204,28 @@ double gs_log(double x)
 }
 
 double gs_pow(double x, double y) { return gs_exp(y * gs_log(x)); }
+
+/* atan(a) for 0 <= a <= 1: above tan(pi/12) use atan(a) = pi/6 + atan((sqrt3 a - 1)/(sqrt3 + a)),
+ * then the odd series to t^27 (|t| <= 0.268: truncation below 1e-17). */
+static double atan_unit(double a)
+{
+    static const double SQRT3 = 1.7320508075688772, PI_6 = 0.52359877559829887;
+    double base = 0.0, t = a;
+    if (a > 0.2679491924311227) {
+        t = (SQRT3 * a - 1.0) / (SQRT3 + a);
+        base = PI_6;
+    }
+    double z = t * t, p = 1.0 / 27.0;
+    for (int k = 25; k >= 1; k -= 2) p = p * -z + 1.0 / k;
+    return base + t * p;
+}
+
+double gs_atan2(double y, double x)
+{
+    static const double PI = 3.14159265358979323846, PI_2 = 1.57079632679489662;
+    double ax = fabs(x), ay = fabs(y);
+    if (ax == 0.0 && ay == 0.0) return 0.0;
+    double r = ay <= ax ? atan_unit(ay / ax) : PI_2 - atan_unit(ax / ay);
+    if (x < 0.0) r = PI - r;
+    return y < 0.0 ? -r : r;
+}

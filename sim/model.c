@@ -56,29 +56,29 @@ static void float_wave_loads(gs_model *m, double t, const gs_body_state *sf, dou
                        t, m->cos_phi, m->sin_phi, tau);
 }
 
-static void add_ned_force(double psi, const double f_ned[3], double tau[4])
+static void add_ned_force(gs_heading h, const double f_ned[3], double tau[4])
 {
     double x, y;
-    gs_ned_to_body(psi, f_ned[0], f_ned[1], &x, &y);
+    gs_ned_to_body(h, f_ned[0], f_ned[1], &x, &y);
     tau[0] += x;
     tau[1] += y;
     tau[2] += f_ned[2];
 }
 
 /* The current at depth z in the body's axes. */
-static void current_in_body(const gs_model *m, const gs_body_state *b, double z, double *uc, double *vc)
+static void current_in_body(const gs_model *m, gs_heading h, double z, double *uc, double *vc)
 {
     double cn, ce;
     gs_current_velocity(&m->desc->current, z, &cn, &ce);
-    gs_ned_to_body(b->heading_rad, cn, ce, uc, vc);
+    gs_ned_to_body(h, cn, ce, uc, vc);
 }
 
 /* All eight state rates of one body from its loads. */
-static void body_rates(const gs_body_params *p, const gs_body_state *b, double uc, double vc,
-                       const double tau[4], gs_body_state *ds)
+static void body_rates(const gs_body_params *p, const gs_body_state *b, gs_heading h, double uc,
+                       double vc, const double tau[4], gs_body_state *ds)
 {
     double acc[4];
-    gs_body_kinematics(b, ds);
+    gs_body_kinematics(b, h, ds);
     gs_body_accelerations(p, b, uc, vc, tau, acc);
     ds->u_m_s = acc[0];
     ds->v_m_s = acc[1];
@@ -94,11 +94,12 @@ static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_u
     float_wave_loads(m, t, sf, tau);
     tau[2] -= GS_RHO_KG_M3 * GS_G_M_S2 * p->waterplane_area_m2 * (sf->down_m - m->sf_rest_down_m);
     tau[2] -= p->heave_damping_n_s_m * sf->w_m_s;
-    add_ned_force(sf->heading_rad, uf->f_sf_ned, tau);
+    gs_heading h = gs_heading_make(sf->heading_rad);
+    add_ned_force(h, uf->f_sf_ned, tau);
     tau[3] += uf->n_sf_nm;
     double uc, vc;
-    current_in_body(m, sf, 0.0, &uc, &vc);
-    body_rates(&p->body, sf, uc, vc, tau, ds);
+    current_in_body(m, h, 0.0, &uc, &vc);
+    body_rates(&p->body, sf, h, uc, vc, tau, ds);
 }
 
 static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_umbilical_forces *uf,
@@ -106,17 +107,18 @@ static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_
 {
     const gs_glider_params *p = &m->desc->vehicle.sg;
     double tau[4] = {0, 0, p->wet_weight_n, 0};
-    add_ned_force(sg->heading_rad, uf->f_sg_ned, tau);
+    gs_heading h = gs_heading_make(sg->heading_rad);
+    add_ned_force(h, uf->f_sg_ned, tau);
     tau[3] += uf->n_sg_nm;
     double uc, vc;
-    current_in_body(m, sg, sg->down_m, &uc, &vc);
+    current_in_body(m, h, sg->down_m, &uc, &vc);
     double ur = sg->u_m_s - uc, wr = sg->w_m_s;
     double uf_r = ur, wf_r = wr;                     /* flow seen by the foils */
     if (m->desc->loads.foil_orbital_velocity && m->wf->n > 0) {
         gs_wave_kinematics k;
         gs_wave_field_kinematics(m->wf, sg->north_m, sg->east_m, sg->down_m, t, &k);
         double ox, oy;
-        gs_ned_to_body(sg->heading_rad, k.vel_m_s[0], k.vel_m_s[1], &ox, &oy);
+        gs_ned_to_body(h, k.vel_m_s[0], k.vel_m_s[1], &ox, &oy);
         uf_r -= ox;
         wf_r -= k.vel_m_s[2];
     }
@@ -125,7 +127,7 @@ static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_
     tau[0] += fr.fx_n;
     tau[2] += fr.fz_n;
     gs_rudder_add_forces(p, ur, m->rudder_rad, tau);
-    body_rates(&p->body, sg, uc, vc, tau, ds);
+    body_rates(&p->body, sg, h, uc, vc, tau, ds);
     if (diag) {
         diag->foil_pitch_rad = fr.pitch_rad;
         diag->foil_aoa_rad = fr.aoa_rad;

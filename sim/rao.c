@@ -246,7 +246,8 @@ static int grid_fill(wamit_grid *g, const gs_rao_data *d, gs_error *err)
         int iw = find_index(g->omega, g->nw, 2.0 * GS_PI / d->period_s[r]);
         double hb = fmod(fmod(d->heading_deg[r], 360.0) + 360.0, 360.0);
         int ib = find_index(g->head, g->nb, hb);
-        double scale = rho_g * pow(d->ulen_m, m == GS_MODE_YAW ? 3.0 : 2.0) * MODE_SIGN[m];
+        double l2 = d->ulen_m * d->ulen_m;
+        double scale = rho_g * (m == GS_MODE_YAW ? l2 * d->ulen_m : l2) * MODE_SIGN[m];
         size_t k = ((size_t)m * (size_t)g->nw + (size_t)iw) * (size_t)g->nb + (size_t)ib;
         g->re[k] = scale * d->re[r];
         g->im[k] = scale * d->im[r];

@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "detmath.h"
+
 void gs_umbilical_spring_forces(const gs_umbilical_params *p, const gs_body_state *sf,
                                 const gs_body_state *sg, gs_umbilical_forces *out)
 {
@@ -16,7 +18,7 @@ void gs_umbilical_spring_forces(const gs_umbilical_params *p, const gs_body_stat
         out->f_sg_ned[i] = -f;
     }
     out->f_sg_ned[2] += p->wet_weight_n_m * p->length_m;
-    double s = sin(sg->heading_rad - sf->heading_rad);
+    double s = gs_sin(sg->heading_rad - sf->heading_rad);
     out->n_sf_nm = t * p->arm_sf_m * s;
     out->n_sg_nm = -t * p->arm_sg_m * s;
     out->tension_n = t;

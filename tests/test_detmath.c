@@ -48,6 +48,23 @@ static void test_exp_log_match_libm(void **state)
     assert_true(fabs(gs_pow(2.0, 0.5) - sqrt(2.0)) < 1e-15);
 }
 
+static void test_atan2_matches_libm(void **state)
+{
+    (void)state;
+    gs_rng r;
+    gs_rng_seed(&r, 9, 0);
+    double worst = 0.0;
+    for (int i = 0; i < 200000; i++) {
+        double y = (gs_rng_uniform(&r) - 0.5) * 20.0, x = (gs_rng_uniform(&r) - 0.5) * 20.0;
+        if (i % 7 == 0) x *= 1e-6;
+        worst = fmax(worst, fabs(gs_atan2(y, x) - atan2(y, x)));
+    }
+    assert_true(worst < 1e-15);
+    assert_true(gs_atan2(0.0, -1.0) == atan2(0.0, -1.0));
+    assert_true(gs_atan2(1.0, 0.0) == atan2(1.0, 0.0));
+    assert_true(gs_atan2(0.0, 0.0) == 0.0);
+}
+
 static void test_batch_equals_scalar(void **state)
 {
     (void)state;
@@ -103,6 +120,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sincos_matches_libm),
         cmocka_unit_test(test_exp_log_match_libm),
+        cmocka_unit_test(test_atan2_matches_libm),
         cmocka_unit_test(test_batch_equals_scalar),
         cmocka_unit_test(test_rng_uniform_moments),
     };
