@@ -61,6 +61,13 @@ static void write_heading(gs_json *j, const gs_metrics *m)
     gs_json_number(j, m->sg_mae_rad / GS_DEG);
     gs_json_key(j, "rudder_mv_deg");
     gs_json_number(j, m->rudder_mv_rad / GS_DEG);
+    /* the same errors without the initial turn onto the target (docs/model.md, 12) */
+    gs_json_key(j, "settled_from_s");
+    gs_json_number(j, GS_METRICS_SETTLE_S);
+    gs_json_key(j, "sf_mae_settled_deg");
+    gs_json_number(j, m->sf_mae_settled_rad / GS_DEG);
+    gs_json_key(j, "sg_mae_settled_deg");
+    gs_json_number(j, m->sg_mae_settled_rad / GS_DEG);
     gs_json_object_end(j);
 }
 
