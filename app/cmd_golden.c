@@ -108,12 +108,12 @@ typedef struct golden_render {
 /* Defaults of the tolerant path. No second Mesa build was at hand to
  * calibrate them against real cross-version differences; they come from what
  * the mutations do to the canonical cases. The cable is thin and dark on
- * dark water: threshold 0.02 (about 5 grey levels) still counts 12-69 of its
- * pixels when it is hidden, a float moved 5 cm 25-84 (8-12 seen from the top
+ * dark water: threshold 0.02 (about 5 grey levels) still counts 17-76 of its
+ * pixels when it is hidden, a float moved 5 cm 27-88 (9-13 seen from the top
  * camera), against 8 allowed for edge pixels that rasterise differently. A
  * 3-level water shift moves no pixel by 0.02 but the mean colour by about 3
  * levels (0.5 allowed). The pHash of these low-contrast frames is noisy (one
- * frame later moves it 6-24 bits), so it only guards against gross changes.
+ * frame later moves it 4-22 bits), so it only guards against gross changes.
  * Tune per case in baseline.json once a real cross-version diff is seen. */
 static const golden_tolerance GOLDEN_DEFAULT_TOLERANCE = {0.02, 8, 0.5, 10};
 
