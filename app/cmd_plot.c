@@ -11,7 +11,8 @@ static void plot_usage(FILE *f)
 {
     fprintf(f,
             "usage: glidesim plot RUN_DIR [RUN_DIR...] --figure NAME -o FILE.{png,svg,pdf}\n"
-            "                     [--label L]... [--body sg|sf|both] [--size WxH] [--dpi N] [--title T]\n\n"
+            "                     [--label L]... [--body sg|sf|both] [--time T0:T1]\n"
+            "                     [--size WxH] [--dpi N] [--title T]\n\n"
             "Draws one figure from run folders written by `glidesim run` (timeseries.csv,\n"
             "summary.json). Several folders are overlaid with a legend.\n\n"
             "  --figure NAME  one of:");
@@ -20,6 +21,7 @@ static void plot_usage(FILE *f)
             "\n  -o FILE        output; the extension picks PNG, SVG or PDF\n"
             "  --label L      legend label of the next run folder, in order (default: folder name)\n"
             "  --body B       sg, sf or both (default both: SF and SG where both apply)\n"
+            "  --time T0:T1   only the samples from T0 to T1 seconds (e.g. 0:100, the paper's Figure 8)\n"
             "  --size WxH     figure size in mm (default 160x100)\n"
             "  --dpi N        PNG resolution (default 200)\n"
             "  --title T      title above the plot (default none)\n\n"
@@ -45,6 +47,17 @@ static int parse_size(const char *s, double *w, double *h)
     return (*w >= 20 && *w <= 2000 && *h >= 20 && *h <= 2000) ? 0 : -1;
 }
 
+static int parse_window(const char *s, double *t0, double *t1)
+{
+    char *end;
+    *t0 = strtod(s, &end);
+    if (end == s || *end != ':') return -1;
+    const char *p = end + 1;
+    *t1 = strtod(p, &end);
+    if (end == p || *end != '\0') return -1;
+    return (*t1 > *t0 && *t0 > -1e9 && *t1 < 1e9) ? 0 : -1;
+}
+
 typedef struct plot_args {
     const char *dirs[GS_PLOT_RUNS_MAX];
     const char *labels[GS_PLOT_RUNS_MAX];
@@ -52,6 +65,8 @@ typedef struct plot_args {
     int figure;
     const char *out, *title;
     gs_plot_body body;
+    int window;
+    double t0_s, t1_s;
     gs_plot_file_desc file;
 } plot_args;
 
@@ -69,13 +84,18 @@ static int parse_args(int argc, char **argv, plot_args *a)
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i];
         if (!strcmp(o, "--figure") || !strcmp(o, "-o") || !strcmp(o, "--label") || !strcmp(o, "--size") ||
-            !strcmp(o, "--dpi") || !strcmp(o, "--title") || !strcmp(o, "--body")) {
+            !strcmp(o, "--dpi") || !strcmp(o, "--title") || !strcmp(o, "--body") ||
+            !strcmp(o, "--time")) {
             if (need_value(i, argc, o)) return 2;
             const char *v = argv[++i];
             if (!strcmp(o, "--figure")) figure = v;
             else if (!strcmp(o, "-o")) a->out = v;
             else if (!strcmp(o, "--title")) a->title = v;
-            else if (!strcmp(o, "--body")) {
+            else if (!strcmp(o, "--time")) {
+                if (parse_window(v, &a->t0_s, &a->t1_s))
+                    return bad("--time '%s': expected T0:T1 in seconds with T0 < T1 (e.g. 0:100)", v);
+                a->window = 1;
+            } else if (!strcmp(o, "--body")) {
                 if (!strcmp(v, "sg")) a->body = GS_PLOT_BODY_SG;
                 else if (!strcmp(v, "sf")) a->body = GS_PLOT_BODY_SF;
                 else if (!strcmp(v, "both")) a->body = GS_PLOT_BODY_BOTH;
@@ -149,6 +169,9 @@ int gs_cmd_plot(int argc, char **argv)
             .labels = a.labels,
             .title = a.title,
             .body = a.body,
+            .window = a.window,
+            .t_min_s = a.t0_s,
+            .t_max_s = a.t1_s,
         };
         if (gs_plot_write(a.out, &a.file, &d, &err)) rc = report(&err);
     }

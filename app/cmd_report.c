@@ -44,6 +44,7 @@ typedef struct report_fig {
     int paper_fig;
     const char *caption;        /* the paper's caption, or ours for extras */
     const char *note;           /* what to compare */
+    double t_max_s;             /* > 0: only the first t_max_s seconds, as the paper's caption says */
 } report_fig;
 
 #define TURN4 {SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D}, 4
@@ -51,47 +52,47 @@ typedef struct report_fig {
 
 static const report_fig FIGS[] = {
     {"fig07_vertical", GS_FIG_VERTICAL, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 7, "Motion of a WG on vertical plane.",
-     "SF at the surface, SG about 6-7 m below, umbilical taut at five instants; the paper shows the first 100 s."},
+     "SF at the surface, SG about 7 m below, the umbilical at five instants of the first 100 s.", 100},
     {"fig08_surge_speed", GS_FIG_SURGE_SPEED, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 8,
      "Longitudinal velocities of SG and SF in first 100 s.",
-     "Wave-frequency oscillation of both bodies, SG fluctuating more; paper mean 0.161 m/s."},
+     "Wave-frequency oscillation of both bodies, SG fluctuating more; paper mean 0.161 m/s.", 100},
     {"fig09_trajectory", GS_FIG_TRAJECTORY, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 9,
-     "Motion of a WG on horizontal plane.", "SF and SG tracks stay together under the umbilical constraint."},
+     "Motion of a WG on horizontal plane.", "SF and SG tracks stay together under the umbilical constraint.", 0},
     {"fig10_heading", GS_FIG_HEADING, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 10,
      "Heading of SG and SF during the turning motion.",
-     "Heading grows roughly linearly under +20 deg rudder, then turns back under -50 deg."},
+     "Heading grows roughly linearly under +20 deg rudder, then turns back under -50 deg.", 0},
     {"fig11_sway_speed", GS_FIG_SWAY_SPEED, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 11,
-     "Lateral velocities of SG and SF in turning motion.", "Negative sway under positive rudder, positive after 100 s."},
+     "Lateral velocities of SG and SF in turning motion.", "Negative sway under positive rudder, positive after 100 s.", 0},
     {"fig12_heading_control", GS_FIG_HEADING, {SC_HEAD_A}, 1, GS_PLOT_BODY_BOTH, 12,
      "Heading response of SG and SF when using the PID controller.",
-     "Heading fluctuates about the 20 deg set point; the SF oscillates more than the SG."},
+     "Heading fluctuates about the 20 deg set point; the SF oscillates more than the SG.", 0},
     {"fig13_heading", GS_FIG_HEADING, TURN4, GS_PLOT_BODY_SG, 13,
      "Heading of SG in turning motion under different conditions.",
-     "B, C, D turn faster than A (higher waves); A differs most."},
+     "B, C, D turn faster than A (higher waves); A differs most.", 0},
     {"fig14_trajectory", GS_FIG_TRAJECTORY, TURN4, GS_PLOT_BODY_SG, 14,
      "Horizontal plane trajectory of SG turning motion under different conditions.",
-     "Two loops of different size in A; more loops at Hs 1.25 m; C stretched along xi, D along eta."},
+     "Two loops of different size in A; more loops at Hs 1.25 m; C stretched along xi, D along eta.", 0},
     {"fig15_yaw_rate", GS_FIG_YAW_RATE, TURN4, GS_PLOT_BODY_SG, 15,
-     "Yaw rate of SG turning motion under different conditions.", "Higher yaw rate at Hs 1.25 m (B, C, D)."},
+     "Yaw rate of SG turning motion under different conditions.", "Higher yaw rate at Hs 1.25 m (B, C, D).", 0},
     {"fig16_surge_speed", GS_FIG_SURGE_SPEED, TURN4, GS_PLOT_BODY_SG, 16,
      "Longitudinal velocities of SG turning motion under different conditions.",
-     "Wave-frequency oscillation; about twice the speed at Hs 1.25 m; currents change little."},
+     "Wave-frequency oscillation; about twice the speed at Hs 1.25 m; currents change little.", 0},
     {"fig17_sway_speed", GS_FIG_SWAY_SPEED, TURN4, GS_PLOT_BODY_SG, 17,
      "Lateral velocities of SG turning motion under different conditions.",
-     "Sway goes from negative to positive when the rudder reverses at 100 s."},
+     "Sway goes from negative to positive when the rudder reverses at 100 s.", 0},
     {"fig18_heading_tracking", GS_FIG_HEADING, HEAD4, GS_PLOT_BODY_BOTH, 18,
      "Heading tracking curves of wave gliders under different conditions.",
-     "SF overshoots and oscillates more than the SG; worse at Hs 1.25 m; currents matter little."},
+     "SF overshoots and oscillates more than the SG; worse at Hs 1.25 m; currents matter little.", 0},
     {"fig19_rudder", GS_FIG_RUDDER, HEAD4, GS_PLOT_BODY_BOTH, 19, "Rudder angle variation curves under different conditions.",
-     "Large initial deflection, then small corrections; more rudder activity at Hs 1.25 m."},
+     "Large initial deflection, then small corrections; more rudder activity at Hs 1.25 m.", 0},
     {"heading_error", GS_FIG_HEADING_ERROR, HEAD4, GS_PLOT_BODY_BOTH, 0,
      "Heading error of SF and SG under heading control, with the MAE of Table 7.",
-     "The MAE in the legend is summary.json's (seed 1); Table 7 below averages over seeds."},
+     "The MAE in the legend is summary.json's (seed 1); Table 7 below averages over seeds.", 0},
     {"tension_longitudinal", GS_FIG_TENSION, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 0,
      "Umbilical tension during the longitudinal run.",
-     "The paper states the umbilical \"remains in tension throughout\"; zero means slack."},
+     "The paper states the umbilical \"remains in tension throughout\"; zero means slack.", 0},
     {"tension_turning", GS_FIG_TENSION, TURN4, GS_PLOT_BODY_BOTH, 0, "Umbilical tension during the turning runs.",
-     "Snap loads grow with wave height."},
+     "Snap loads grow with wave height.", 0},
 };
 #define N_FIGS ((int)(sizeof FIGS / sizeof FIGS[0]))
 
@@ -198,6 +199,7 @@ static int draw_figure(report *r, const report_fig *fg, gs_error *err)
     }
     gs_plot_desc d = {
         .figure = fg->figure, .runs = runs, .n_runs = fg->n_runs, .labels = labels, .body = fg->body,
+        .window = fg->t_max_s > 0, .t_min_s = 0, .t_max_s = fg->t_max_s,
     };
     for (int e = 0; e < 3; e++) {
         char path[1300];

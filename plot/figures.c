@@ -431,10 +431,46 @@ static int build(fig_build *b, gs_error *err)
     }
 }
 
-int gs_plot_draw(cairo_t *cr, double width, double height, const gs_plot_desc *desc, gs_error *err)
+/* A time window as shallow views of the runs: column pointers moved to the
+ * first sample inside, n cut to the samples inside. The summary's MAE is
+ * for the whole run, so a window recomputes it from the samples. */
+static int window_views(const gs_plot_desc *desc, gs_run_data *views, const gs_run_data **ptrs, gs_error *err)
 {
-    if (desc->n_runs < 1 || desc->n_runs > GS_PLOT_RUNS_MAX || !desc->runs)
+    for (int i = 0; i < desc->n_runs; i++) {
+        const gs_run_data *r = desc->runs[i];
+        size_t i0 = 0, i1 = r->n;
+        while (i0 < r->n && r->col[GS_COL_T][i0] < desc->t_min_s) i0++;
+        while (i1 > i0 && r->col[GS_COL_T][i1 - 1] > desc->t_max_s) i1--;
+        if (i1 - i0 < 2)
+            return gs_error_set(err, GS_ERR_INPUT, r->dir, 0, NULL,
+                                "fewer than two samples between t = %g s and %g s", desc->t_min_s, desc->t_max_s);
+        views[i] = *r;
+        for (int c = 0; c < GS_COL_COUNT; c++) views[i].col[c] = r->col[c] + i0;
+        views[i].n = i1 - i0;
+        views[i].sg_mae_deg = views[i].sf_mae_deg = NAN;
+        views[i].has_heading_target = 0;
+        for (size_t j = 0; j < views[i].n; j++)
+            if (isfinite(views[i].col[GS_COL_HEADING_TARGET][j])) views[i].has_heading_target = 1;
+        ptrs[i] = &views[i];
+    }
+    return 0;
+}
+
+int gs_plot_draw(cairo_t *cr, double width, double height, const gs_plot_desc *in_desc, gs_error *err)
+{
+    if (in_desc->n_runs < 1 || in_desc->n_runs > GS_PLOT_RUNS_MAX || !in_desc->runs)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL, "a figure needs 1 to %d runs", GS_PLOT_RUNS_MAX);
+    gs_plot_desc windowed = *in_desc;
+    gs_run_data views[GS_PLOT_RUNS_MAX];
+    const gs_run_data *view_ptrs[GS_PLOT_RUNS_MAX];
+    if (in_desc->window) {
+        if (!(in_desc->t_max_s > in_desc->t_min_s))
+            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL, "empty time window %g..%g s", in_desc->t_min_s,
+                                in_desc->t_max_s);
+        if (window_views(in_desc, views, view_ptrs, err)) return -1;
+        windowed.runs = view_ptrs;
+    }
+    const gs_plot_desc *desc = &windowed;
     fig_build *b = calloc(1, sizeof *b);
     if (!b) return oom(err);
     b->d = desc;

@@ -68,6 +68,8 @@ typedef struct gs_plot_desc {
     gs_plot_body body;          /* ignored by vertical, which always shows both */
     double font_size_pt;        /* 0 -> 9 */
     double line_width_pt;       /* 0 -> 1.1 */
+    int window;                 /* 1: only samples with t_min_s <= t <= t_max_s (data and axes) */
+    double t_min_s, t_max_s;
     int until;                  /* 1: draw data only up to until_s (axes still fit the whole run) */
     double until_s;
     gs_plot_info *info;         /* optional out */

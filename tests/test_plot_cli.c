@@ -190,6 +190,12 @@ static void test_bad_options(void **state)
     free(msg);
     assert_int_equal(run_plot(f, &msg, 8, f->run_a, "--figure", "heading", "-o", out, "--dpi", "-3"), 2);
     free(msg);
+    assert_int_equal(run_plot(f, &msg, 8, f->run_a, "--figure", "heading", "-o", out, "--time", "50:10"), 2);
+    assert_non_null(strstr(msg, "--time"));
+    free(msg);
+    assert_int_equal(run_plot(f, &msg, 8, f->run_a, "--figure", "heading", "-o", out, "--body", "glider"), 2);
+    assert_non_null(strstr(msg, "--body"));
+    free(msg);
     assert_int_equal(run_plot(f, &msg, 4, f->run_a, "-o", out), 2);
     assert_non_null(strstr(msg, "--figure"));
     free(msg);

@@ -319,6 +319,41 @@ static void test_heading_error_mae(void **state)
     assert_null(fopen(path, "rb"));                  /* nothing half-written */
 }
 
+/* A time window cuts data and axes; the MAE is then recomputed over the
+ * window (summary.json's is for the whole run). Reference: the fixture's
+ * closed form, SG error = -20 exp(-t/15) + 1.5 sin(0.3 t), averaged in
+ * absolute value over the same 0.1 s samples. */
+static void test_time_window(void **state)
+{
+    fx *f = *state;
+    const gs_run_data *runs[1] = {&f->h};
+    gs_plot_info in;
+    gs_plot_desc d = {.figure = GS_FIG_HEADING_ERROR, .runs = runs, .n_runs = 1, .info = &in,
+                      .window = 1, .t_min_s = 100, .t_max_s = 300};
+    free(write_and_read(f, "win.svg", NULL, &d, NULL));
+    assert_float_equal(in.xmin, 100, 1e-9);
+    assert_float_equal(in.xmax, 300, 1e-9);
+    double sum = 0;
+    int k = 0;
+    for (int i = 1000; i <= 3000; i++, k++) {
+        double t = 0.1 * i;
+        sum += fabs(-20 * exp(-t / 15.0) + 1.5 * sin(0.3 * t));
+    }
+    char want[64];
+    snprintf(want, sizeof want, "SG, MAE %.2f\xc2\xb0", sum / k);
+    if (!has_text(&in, "legend", want)) fail_msg("legend lacks '%s'", want);
+    assert_false(has_text(&in, "legend", "SG, MAE 1.23\xc2\xb0"));
+
+    /* a window with no samples is an input error */
+    d.t_min_s = 400;
+    d.t_max_s = 500;
+    gs_error err = {0};
+    char path[700];
+    snprintf(path, sizeof path, "%s/empty.svg", f->tmp);
+    assert_int_equal(gs_plot_write(path, NULL, &d, &err), -1);
+    assert_int_equal(err.kind, GS_ERR_INPUT);
+}
+
 static void test_same_input_same_svg(void **state)
 {
     fx *f = *state;
@@ -464,6 +499,7 @@ int main(void)
         cmocka_unit_test(test_legend_outside_when_full),
         cmocka_unit_test(test_heading_unwrapped),
         cmocka_unit_test(test_heading_error_mae),
+        cmocka_unit_test(test_time_window),
         cmocka_unit_test(test_same_input_same_svg),
         cmocka_unit_test(test_file_sizes),
         cmocka_unit_test(test_every_figure),
