@@ -9,6 +9,7 @@
 #include <fontconfig/fontconfig.h>
 #include <pango/pangocairo.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -107,6 +108,47 @@ static int write_svg_stable(const mem_buf *m, FILE *f)
     return ferror(f) ? -1 : 0;
 }
 
+/* CRC-32 of PNG chunks (ISO 3309 polynomial, as the PNG spec gives it). */
+static uint32_t png_crc(const unsigned char *p, size_t n)
+{
+    uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; i++) {
+        c ^= p[i];
+        for (int k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xFFFFFFFFu;
+}
+
+static void put_be32(unsigned char *p, uint32_t v)
+{
+    p[0] = (unsigned char)(v >> 24);
+    p[1] = (unsigned char)(v >> 16);
+    p[2] = (unsigned char)(v >> 8);
+    p[3] = (unsigned char)v;
+}
+
+/* cairo's PNG carries no resolution, so slide and document tools assume 72
+ * or 96 dpi and import a 160 mm figure at 440 mm. A pHYs chunk (pixels per
+ * metre) right after IHDR, where the PNG spec wants it before IDAT, gives
+ * the PNG its physical size. */
+static int write_png_with_dpi(const mem_buf *m, double dpi, FILE *f)
+{
+    const size_t head = 8 + 8 + 13 + 4;             /* signature + IHDR chunk */
+    if (m->n < head || memcmp(m->data + 12, "IHDR", 4) != 0) return -1;
+    unsigned char chunk[4 + 4 + 9 + 4];
+    uint32_t ppm = (uint32_t)lround(dpi / 0.0254);
+    put_be32(chunk, 9);
+    memcpy(chunk + 4, "pHYs", 4);
+    put_be32(chunk + 8, ppm);
+    put_be32(chunk + 12, ppm);
+    chunk[16] = 1;                                  /* unit: metre */
+    put_be32(chunk + 17, png_crc(chunk + 4, 4 + 9));
+    if (fwrite(m->data, 1, head, f) != head || fwrite(chunk, 1, sizeof chunk, f) != sizeof chunk ||
+        fwrite(m->data + head, 1, m->n - head, f) != m->n - head)
+        return -1;
+    return 0;
+}
+
 static cairo_status_t write_to_file(void *closure, const unsigned char *data, unsigned int len)
 {
     return fwrite(data, 1, len, (FILE *)closure) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
@@ -146,8 +188,12 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_des
     cairo_destroy(cr);
     if (rc == 0 && kind == KIND_PNG) {
         cairo_surface_flush(s);
-        if (cairo_surface_write_to_png_stream(s, write_to_file, f) != CAIRO_STATUS_SUCCESS)
+        mem_buf png = {0};
+        if (cairo_surface_write_to_png_stream(s, write_to_mem, &png) != CAIRO_STATUS_SUCCESS)
             rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cannot encode the PNG");
+        else if (write_png_with_dpi(&png, fd->dpi, f))
+            rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "write error");
+        free(png.data);
     }
     cairo_surface_finish(s);
     if (rc == 0 && cairo_surface_status(s) != CAIRO_STATUS_SUCCESS)

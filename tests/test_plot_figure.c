@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <cmocka.h>
+#include <zlib.h>
 
 #include "plot.h"
 #include "test_plot_fixture.h"
@@ -405,6 +406,16 @@ static void test_file_sizes(void **state)
         assert_memory_equal(png + 12, "IHDR", 4);
         assert_int_equal(be32(png + 16), CASES[i].wpx);
         assert_int_equal(be32(png + 20), CASES[i].hpx);
+        /* the resolution is recorded (pHYs, pixels per metre) so documents
+         * import the figure at its size; CRC checked with zlib's crc32 */
+        const unsigned char *ph = png + 33;
+        assert_int_equal(be32(ph), 9);
+        assert_memory_equal(ph + 4, "pHYs", 4);
+        double dpi = CASES[i].dpi > 0 ? CASES[i].dpi : 200;
+        assert_int_equal(be32(ph + 8), (uint32_t)lround(dpi / 0.0254));
+        assert_int_equal(be32(ph + 12), (uint32_t)lround(dpi / 0.0254));
+        assert_int_equal(ph[16], 1);
+        assert_int_equal(be32(ph + 17), (uint32_t)crc32(0, ph + 4, 13));
         free(png);
     }
     gs_plot_file_desc fd = {120, 80, 0};
