@@ -120,9 +120,10 @@ void gs_camera_update(gs_camera *cam, const gs_sample *s)
     vec3 eye = {0, 0, 0}, centre, up = {0, 1, 0};
     for (int i = 0; i < 3; i++) centre[i] = (float)(cam->target_gl[i] - cam->eye_gl[i]);
     if (fabs(cam->desc.elevation_deg) > 80.0) {
-        /* looking (nearly) straight down: screen up is the heading */
+        /* looking (nearly) straight down: north up, like a chart, so that
+         * the trajectory reads as in a plot */
         double fw[3];
-        gs_ned_to_gl(cos(heading), sin(heading), 0.0, fw);
+        gs_ned_to_gl(1.0, 0.0, 0.0, fw);
         up[0] = (float)fw[0];
         up[1] = 0.0f;
         up[2] = (float)fw[2];

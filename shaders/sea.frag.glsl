@@ -20,7 +20,10 @@ vec4 from_above(vec3 n, vec3 v, float dist)
     // light scattered back out of the water: brighter on slopes facing the
     // sun and on crests, which is what makes the swell readable
     float crest = clamp(v_rel.y + u_cam_height, -1.0, 1.5);
-    vec3 body = WATER_SCATTER * (0.30 + 0.85 * sun) * (1.0 + 0.25 * crest);
+    // (slopes of a 1 m sea are only ~0.1: exaggerate their shading so the
+    // swell reads in a plan view, where the reflection hardly varies)
+    float relief = clamp(1.0 + 3.0 * (sun - u_sun_dir.y), 0.4, 1.8);
+    vec3 body = WATER_SCATTER * (0.30 + 0.85 * sun) * relief * (1.0 + 0.25 * crest);
     // clarity: how much of what is under the surface shows through
     float clarity = 0.85 * exp(-dist / 70.0);
     vec3 glint = vec3(1.0, 0.95, 0.85) * pow(max(dot(r, u_sun_dir), 0.0), 300.0) * 2.5;
