@@ -11,7 +11,7 @@
 
 #include "plot.h"
 
-#define GS_CHART_SERIES_MAX 64
+#define GS_CHART_SERIES_MAX 192     /* vertical with 8 runs needs 8 x 17 */
 #define GS_CHART_LEGEND_MAX 24
 #define GS_CHART_NOTES_MAX 16
 

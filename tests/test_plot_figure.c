@@ -177,8 +177,10 @@ static void test_two_run_overlay_svg(void **state)
     const gs_run_data *runs[2] = {&f->a, &f->b};
     const char *labels[2] = {"Condition A", "Condition B"};
     gs_plot_info info;
-    gs_plot_desc d = {.figure = GS_FIG_TRAJECTORY, .runs = runs, .n_runs = 2, .labels = labels, .info = &info};
+    gs_plot_desc d = {.figure = GS_FIG_TRAJECTORY, .runs = runs, .n_runs = 2, .labels = labels, .info = &info,
+                      .title = "Turning <A> & <B>"};
     char *svg = write_and_read(f, "overlay.svg", NULL, &d, NULL);
+    assert_true(has_text(&info, "title", "Turning <A> & <B>"));   /* plain text, not markup */
     assert_non_null(svg);
 
     /* run colours: Okabe-Ito blue #0072B2 (A) and vermillion #D55E00 (B).
@@ -442,6 +444,25 @@ static void test_file_sizes(void **state)
 }
 
 /* Every figure draws for its kind of run, with axis labels carrying units. */
+/* Eight runs overlaid in the busiest figure: every run's tracks and all
+ * five instants of each are drawn (nothing silently dropped). */
+static void test_eight_runs_vertical(void **state)
+{
+    fx *f = *state;
+    const gs_run_data *runs[8];
+    for (int i = 0; i < 8; i++) runs[i] = (i % 2) ? &f->a : &f->b;
+    gs_plot_info in;
+    gs_plot_desc d = {.figure = GS_FIG_VERTICAL, .runs = runs, .n_runs = 8, .info = &in};
+    char *svg = write_and_read(f, "eight.svg", NULL, &d, NULL);
+    assert_int_equal(in.n_data_paths, 16);
+    /* cables: 8 runs x 5 instants, drawn in dark grey rgb(20%,20%,20%) */
+    long cables = 0;
+    for (const char *p = strstr(svg, "stroke:rgb(20%,20%,20%)"); p; p = strstr(p + 1, "stroke:rgb(20%,20%,20%)"))
+        cables++;
+    assert_int_equal(cables, 8 * 5 + 1);       /* + the legend's swatch */
+    free(svg);
+}
+
 static void test_every_figure(void **state)
 {
     fx *f = *state;
@@ -513,6 +534,7 @@ int main(void)
         cmocka_unit_test(test_time_window),
         cmocka_unit_test(test_same_input_same_svg),
         cmocka_unit_test(test_file_sizes),
+        cmocka_unit_test(test_eight_runs_vertical),
         cmocka_unit_test(test_every_figure),
         cmocka_unit_test(test_until_keeps_axes),
     };
