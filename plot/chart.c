@@ -33,7 +33,7 @@ gs_rgb gs_chart_palette(int i)
 gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, size_t n,
                                size_t n_fit, gs_line_style style, int is_data)
 {
-    if (ch->n_series >= GS_CHART_SERIES_MAX) return NULL;
+    if (ch->n_series >= GS_CHART_SERIES_MAX) { ch->overflow = 1; return NULL; }
     gs_series *s = &ch->series[ch->n_series++];
     s->x = x;
     s->y = y;
@@ -46,7 +46,7 @@ gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, s
 
 void gs_chart_add_legend(gs_chart *ch, const char *markup, gs_line_style style)
 {
-    if (ch->n_legend >= GS_CHART_LEGEND_MAX) return;
+    if (ch->n_legend >= GS_CHART_LEGEND_MAX) { ch->overflow = 1; return; }
     gs_legend_entry *e = &ch->legend[ch->n_legend++];
     snprintf(e->markup, sizeof e->markup, "%s", markup);
     e->style = style;
@@ -54,7 +54,7 @@ void gs_chart_add_legend(gs_chart *ch, const char *markup, gs_line_style style)
 
 void gs_chart_add_note(gs_chart *ch, double x, double y, const char *markup)
 {
-    if (ch->n_notes >= GS_CHART_NOTES_MAX) return;
+    if (ch->n_notes >= GS_CHART_NOTES_MAX) { ch->overflow = 1; return; }
     gs_note *n = &ch->notes[ch->n_notes++];
     n->x = x;
     n->y = y;

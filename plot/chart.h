@@ -55,6 +55,7 @@ typedef struct gs_chart {
     double x_pad_frac;          /* with x_tight: margin each side, as a fraction of the span */
     double font_pt, line_pt;
     int n_series, n_legend, n_notes;
+    int overflow;               /* set when an add did not fit: the caller reports it */
     gs_series series[GS_CHART_SERIES_MAX];
     gs_legend_entry legend[GS_CHART_LEGEND_MAX];
     gs_note notes[GS_CHART_NOTES_MAX];

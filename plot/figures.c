@@ -485,6 +485,9 @@ int gs_plot_draw(cairo_t *cr, double width, double height, const gs_plot_desc *i
         b->ch.title = b->title;
     }
     int rc = build(b, err);
+    if (rc == 0 && b->ch.overflow)
+        rc = gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "'%s' has more lines than a chart holds",
+                          gs_plot_figure_name(desc->figure));
     if (rc == 0 && gs_chart_draw(&b->ch, cr, width, height, desc->info))
         rc = gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL,
                           "cannot draw '%s': no finite data, or the %.0f x %.0f pt box is too small",
