@@ -442,7 +442,8 @@ int gs_cmd_report(int argc, char **argv)
         .summary = "Runs the paper's scenes (longitudinal, turning and heading control under\n"
                    "conditions A-D), draws every figure for them (SVG, PDF, PNG) and writes\n"
                    "DIR/index.html (works offline) with the Table 6 / Table 7 comparison.",
-        .details = "Output: DIR/index.html, DIR/figures/, DIR/runs/<scene>/ (default DIR: out/report).",
+        .details = "Output: DIR/index.html, DIR/figures/, DIR/runs/<scene>/ (default DIR: out/report).\n"
+                   "--set is refused: figures and tables must come from the same scenes.",
         .options = opts,
         .no_scene = 1,
     };
@@ -464,6 +465,12 @@ int gs_cmd_report(int argc, char **argv)
         status = 2;
     }
     r->seeds = (int)seeds;
+    /* the tables' seeds run the scene files as they are; a --set on the
+     * figures' runs only would put two different models on one page */
+    if (status == 0 && cli.nsets > 0) {
+        fprintf(stderr, "glidesim: report: --set is not supported; edit copies of the scenes and use --scenes DIR\n");
+        status = 2;
+    }
     if (scenes) snprintf(r->scene_dir, sizeof r->scene_dir, "%s", scenes);
     else if (is_dir("scenes/paper")) snprintf(r->scene_dir, sizeof r->scene_dir, "scenes/paper");
     else snprintf(r->scene_dir, sizeof r->scene_dir, "%s/scenes/paper", GLIDESIM_SOURCE_DIR);

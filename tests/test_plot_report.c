@@ -117,6 +117,8 @@ static void test_report_bad_options(void **state)
     assert_int_equal(run(a2), 2);
     const char *a3[] = {exe(), "report", "-o", out, "--bogus", NULL};
     assert_int_equal(run(a3), 2);
+    const char *a4[] = {exe(), "report", "-o", out, "--set", "sea.hs_m=2", NULL};
+    assert_int_equal(run(a4), 2);
     assert_int_equal(access(page, F_OK), -1);
     fixture_rm_rf(tmp);
     free(tmp);
