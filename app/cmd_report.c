@@ -55,7 +55,7 @@ static const report_fig FIGS[] = {
      "SF at the surface, SG about 7 m below, the umbilical at five instants of the first 100 s.", 100},
     {"fig08_surge_speed", GS_FIG_SURGE_SPEED, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 8,
      "Longitudinal velocities of SG and SF in first 100 s.",
-     "Wave-frequency oscillation of both bodies, SG fluctuating more; paper mean 0.161 m/s.", 100},
+     "The paper: wave-frequency oscillation, the SG fluctuating more than the SF; mean 0.161 m/s.", 100},
     {"fig09_trajectory", GS_FIG_TRAJECTORY, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 9,
      "Motion of a WG on horizontal plane.", "SF and SG tracks stay together under the umbilical constraint.", 0},
     {"fig10_heading", GS_FIG_HEADING, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 10,
