@@ -108,7 +108,7 @@ typedef struct golden_render {
 /* Defaults of the tolerant path. No second Mesa build was at hand to
  * calibrate them against real cross-version differences; they come from what
  * the mutations do to the canonical cases. The cable is thin and dark on
- * dark water: threshold 0.02 (about 5 grey levels) still counts 17-76 of its
+ * dark water: threshold 0.02 (about 5 grey levels) still counts 15-76 of its
  * pixels when it is hidden, a float moved 5 cm 27-88 (9-13 seen from the top
  * camera), against 8 allowed for edge pixels that rasterise differently. A
  * 3-level water shift moves no pixel by 0.02 but the mean colour by about 3
