@@ -22,7 +22,7 @@
 #include "output_summary.h"
 #include "progress.h"
 
-static const char *opt_png_every, *opt_backend, *opt_video;
+static const char *opt_png_every, *opt_backend, *opt_video, *opt_msaa;
 static int opt_png, opt_no_video;
 
 static const gs_cli_option RENDER_OPTIONS[] = {
@@ -31,6 +31,7 @@ static const gs_cli_option RENDER_OPTIONS[] = {
     {"--no-video", NULL, "no MP4 (render.video: false)", NULL, &opt_no_video},
     {"--video", "FILE", "MP4 file name inside DIR (render.video_file)", &opt_video, NULL},
     {"--backend", "NAME", "OpenGL context: osmesa (default) or egl (render.backend)", &opt_backend, NULL},
+    {"--msaa", "N", "anti-aliasing samples: 4 (default) or 1 (off: about 1.5x faster)", &opt_msaa, NULL},
     {NULL, NULL, NULL, NULL, NULL}};
 
 static const gs_cli_desc RENDER_CLI = {
@@ -99,8 +100,16 @@ static int check_output_dir(const char *dir, gs_error *err)
     return 0;
 }
 
+static int msaa_samples;
+
 static int apply_options(gs_scene *sc, gs_error *err)
 {
+    msaa_samples = 0;
+    if (opt_msaa) {
+        if (strcmp(opt_msaa, "1") && strcmp(opt_msaa, "4"))
+            return gs_error_set(err, GS_ERR_INPUT, "", 0, "--msaa", "'%s': give 1 or 4", opt_msaa);
+        msaa_samples = atoi(opt_msaa);
+    }
     gs_render_settings *rs = &sc->render;
     if (opt_png)
         rs->png_every = 1;
@@ -165,7 +174,7 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     gs_render_run_desc d = {.sim = &sc->sim, .settings = rs, .title = sc->name,
                             .video_path = rs->video >= 0 ? video : NULL,
                             .png_dir = rs->png_every > 0 ? frames : NULL, .png_every = rs->png_every,
-                            .progress = on_frame, .progress_user = &prog};
+                            .progress = on_frame, .progress_user = &prog, .msaa = msaa_samples};
     gs_record rec;
     gs_record_init(&rec);
     gs_render_run_result res;

@@ -3,7 +3,7 @@
  * its own thread), for a scene at its render: size (default
  * scenes/demo.yaml at 1280x720).
  *
- *   bench_render [SCENE] [SECONDS] [--set key=value ...]
+ *   bench_render [SCENE] [SECONDS] [--msaa N] [--set key=value ...]
  *
  * SECONDS (default 10) of the scene are used for each measurement. Results
  * go to stdout; numbers for this machine are in README and docs/render.md. */
@@ -37,10 +37,13 @@ int main(int argc, char **argv)
     const char *scene = argc > 1 ? argv[1] : "scenes/demo.yaml";
     double seconds = argc > 2 ? atof(argv[2]) : 10.0;
     const char *sets[32];
-    int nsets = 0;
-    for (int i = 3; i + 1 < argc && nsets < 32; i += 2)
+    int nsets = 0, msaa = 0;
+    for (int i = 3; i + 1 < argc && nsets < 32; i += 2) {
         if (!strcmp(argv[i], "--set"))
             sets[nsets++] = argv[i + 1];
+        if (!strcmp(argv[i], "--msaa"))
+            msaa = atoi(argv[i + 1]);
+    }
     gs_scene sc;
     gs_error err;
     memset(&err, 0, sizeof err);
@@ -81,6 +84,7 @@ int main(int argc, char **argv)
     if (gs_render_desc_from_settings(&rs, &sc.sim, &rd, &err))
         die(&err);
     rd.title = sc.name;
+    rd.msaa = msaa;
     gs_renderer *r = gs_renderer_make(&rd, &err);
     if (!r)
         die(&err);
@@ -121,7 +125,7 @@ int main(int argc, char **argv)
     gs_record rec;
     gs_record_init(&rec);
     gs_render_run_desc d = {.sim = &sc.sim, .settings = &rs, .title = sc.name,
-                            .video_path = "/tmp/bench_render_pipeline.mp4"};
+                            .video_path = "/tmp/bench_render_pipeline.mp4", .msaa = msaa};
     gs_render_run_result res;
     if (gs_render_run(&d, &rec, &res, &err))
         die(&err);

@@ -130,6 +130,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     rd.title = d->title;
     rd.overlay = d->overlay;
     rd.overlay_user = d->overlay_user;
+    rd.msaa = d->msaa;
     int fps = (int)floor((d->settings->fps > 0 ? d->settings->fps : 30.0) + 0.5);
     double t0;
     long nframes = gs_render_frame_count(d->settings, d->sim, &t0);

@@ -32,6 +32,7 @@ typedef struct gs_render_run_desc {
     void *progress_user;
     gs_frame_overlay_fn overlay;
     void *overlay_user;
+    int msaa;                   /* samples: 0 -> 4 (clamped to GL_MAX_SAMPLES); 1 = none */
 } gs_render_run_desc;
 
 typedef struct gs_render_run_result {
