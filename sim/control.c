@@ -48,7 +48,7 @@ int gs_control_desc_check(const gs_control_desc *d, gs_error *err)
         {"control.kd", d->kd, 0.0, 1e3},
         {"control.rudder_max_deg", d->rudder_max_rad / GS_DEG, 0.1, 90.0},
         {"control.rudder_rate_max_deg_s", d->rudder_rate_max_rad_s / GS_DEG, 0.01, 1e4},
-        {"control.sample_period_s", d->sample_period_s, 1e-6, 10.0},
+        {"control.sample_period_s", d->sample_period_s, 1e-6, 60.0},
     };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         if (!isfinite(f[i].v) || f[i].v < f[i].lo || f[i].v > f[i].hi)

@@ -49,8 +49,8 @@ static int check_desc(const gs_sea_desc *d, gs_error *err)
                             "must exceed the peak frequency, got %g", d->omega_max_rad_s);
     if (!isfinite(d->direction_rad))
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.direction_deg", "must be finite");
-    if (!isfinite(d->spreading_s) || d->spreading_s < 0.0 || d->spreading_s > 100.0)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.spreading_s", "must be in [0, 100], got %g", d->spreading_s);
+    if (!isfinite(d->spreading_s) || d->spreading_s < 0.0 || d->spreading_s > 1000.0)
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.spreading_s", "must be in [0, 1000], got %g", d->spreading_s);
     return 0;
 }
 
