@@ -21,7 +21,9 @@ void main()
     float depth = max(-(v_rel.y + u_cam_height), 0.0);
     float sun_att = exp(-0.06 * depth);
     float diff = max(dot(n, u_sun_dir), 0.0) * sun_att;
-    float amb = 0.35 + 0.25 * n.y;
+    // sky light from above, some upwelling light from below, and a weak
+    // light from the camera so that shapes read against dark water
+    float amb = 0.42 + 0.2 * n.y + 0.25 * max(dot(n, v), 0.0);
     vec3 h = normalize(u_sun_dir + v);
     float spec = u_shininess > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) * 0.35 * sun_att : 0.0;
     vec3 light = vec3(1.0, 0.97, 0.92) * diff + mix(vec3(0.55, 0.65, 0.8), vec3(0.25, 0.55, 0.6), step(0.5, depth)) * amb;

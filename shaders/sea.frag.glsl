@@ -38,14 +38,13 @@ vec4 from_below(vec3 n, vec3 v, float dist)
 {
     vec3 nd = -n;                      // faces down, toward the camera
     vec3 d = -v;                       // the ray, going up
-    vec3 t = refract(d, -nd, 1.0 / 1.333);
-    vec3 c;
-    if (dot(t, t) == 0.0) {
-        c = underwater_colour(reflect(d, nd)) * 0.9;   // total internal reflection
-    } else {
-        float e = pow(clamp(t.y, 0.0, 1.0), 0.5);
-        c = mix(WATER_SCATTER * 1.6, sky_colour(normalize(t)) * 0.95, e);
-    }
+    vec3 t = refract(d, nd, 1.333);    // water -> air; (0) beyond Snell's window
+    // the water's own colour reflected (total internal reflection), giving
+    // way to the sky inside the window; the transmission falls to zero at
+    // the critical angle, where the refracted ray grazes the surface
+    vec3 c = underwater_colour(reflect(d, nd)) * 1.2;
+    if (dot(t, t) > 0.0)
+        c = mix(c, sky_gradient(normalize(t)) * 0.9, smoothstep(0.0, 0.6, t.y));
     c = mix(underwater_colour(d), c, exp(-WATER_SIGMA * dist));
     return vec4(c, 1.0);
 }
