@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "../render/render_run.h"
+#include "../render/video_writer.h"
 #include "../scene/scene.h"
 #include "../sim/metrics.h"
 #include "atomic_file.h"
@@ -131,6 +132,9 @@ static int apply_options(gs_scene *sc, gs_error *err)
     }
     if (opt_backend)
         snprintf(rs->backend, sizeof rs->backend, "%s", opt_backend);
+    if (rs->video >= 0 && !gs_video_codec_available(rs->codec))
+        return gs_error_set(err, GS_ERR_INPUT, sc->path, 0, "render.codec",
+                            "no video encoder named '%s' in this FFmpeg", rs->codec);
     double fps = rs->fps > 0 ? rs->fps : 30.0;
     if (fps != (double)(long)fps)
         return gs_error_set(err, GS_ERR_INPUT, sc->path, 0, "render.fps",

@@ -236,3 +236,9 @@ int gs_video_writer_close(gs_video_writer *w, int abort, gs_error *err)
 }
 
 const char *gs_video_writer_codec(const gs_video_writer *w) { return w->codec; }
+
+int gs_video_codec_available(const char *name)
+{
+    char used[32];
+    return pick_encoder(name, used, sizeof used) != NULL;
+}

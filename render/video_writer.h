@@ -28,6 +28,8 @@ int gs_video_writer_write(gs_video_writer *w, const uint8_t *rgba, gs_error *err
 /* Flushes the encoder, finishes the file and renames it into place; frees w.
  * With abort = 1 the temporary file is removed instead. */
 int gs_video_writer_close(gs_video_writer *w, int abort, gs_error *err);
+/* Whether an encoder of this name exists ("" / NULL: the default chain). */
+int gs_video_codec_available(const char *name);
 /* The encoder actually used ("libx264" or "mpeg4"). */
 const char *gs_video_writer_codec(const gs_video_writer *w);
 

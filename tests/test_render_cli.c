@@ -3,7 +3,8 @@
  * (codec, size, pixel format, frame count = duration x fps, duration); the
  * run outputs equal those of `glidesim run` byte for byte; PNG frames are
  * bit-identical across runs and llvmpipe thread counts (LP_NUM_THREADS); bad
- * input (unknown camera, odd size, fractional fps, unwritable output folder)
+ * input (unknown camera, odd size, fractional fps, unknown codec, unwritable
+ * output folder)
  * exits 2 with a message naming the key or path and writes nothing. */
 #define _POSIX_C_SOURCE 200809L
 #include <libavcodec/avcodec.h>
@@ -193,6 +194,8 @@ static void test_bad_input_exit_2(void **state)
     expect_bad_input("render_bad_width", odd, 2, "render.width");
     const char *fps[] = {"--set", "render.fps=29.97"};
     expect_bad_input("render_bad_fps", fps, 2, "render.fps");
+    const char *codec[] = {"--set", "render.codec=nonsense"};
+    expect_bad_input("render_bad_codec", codec, 2, "render.codec");
     const char *every[] = {"--png-every", "0"};
     expect_bad_input("render_bad_every", every, 2, "--png-every");
 }
