@@ -14,10 +14,10 @@
 
 struct gs_hud {
     gs_hud_desc desc;
-    char title[128], camera[32];
+    char title[128];
     double px;                  /* font size, px */
-    cairo_surface_t *info, *bar;
-    int info_w, info_h, bar_w, bar_h;
+    cairo_surface_t *info, *bar, *scale;
+    int info_w, info_h, bar_w, bar_h, scale_w, scale_h;
     PangoFontDescription *font, *font_small;
 };
 
@@ -96,9 +96,7 @@ gs_hud *gs_hud_make(const gs_hud_desc *desc)
         return NULL;
     h->desc = *desc;
     snprintf(h->title, sizeof h->title, "%s", desc->title ? desc->title : "");
-    snprintf(h->camera, sizeof h->camera, "%s", desc->camera_name ? desc->camera_name : "");
     h->desc.title = h->title;
-    h->desc.camera_name = h->camera;
     if (h->desc.tension_max_n <= 0)
         h->desc.tension_max_n = 1000;
     h->px = desc->height / 42.0 < 7.0 ? 7.0 : desc->height / 42.0;
@@ -112,6 +110,9 @@ gs_hud *gs_hud_make(const gs_hud_desc *desc)
     h->bar_h = (int)(desc->height * 0.5);
     h->info = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, h->info_w, h->info_h);
     h->bar = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, h->bar_w, h->bar_h);
+    h->scale_w = desc->width / 4;
+    h->scale_h = (int)(h->px * 2.6);
+    h->scale = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, h->scale_w, h->scale_h);
     draw_bar(h);
     return h;
 }
@@ -122,6 +123,7 @@ void gs_hud_free(gs_hud *h)
         return;
     cairo_surface_destroy(h->info);
     cairo_surface_destroy(h->bar);
+    cairo_surface_destroy(h->scale);
     pango_font_description_free(h->font);
     pango_font_description_free(h->font_small);
     free(h);
@@ -176,7 +178,37 @@ static void draw_info(gs_hud *h, const gs_sample *s)
     cairo_surface_flush(h->info);
 }
 
-void gs_hud_draw(gs_hud *h, uint8_t *rgba, const gs_sample *s)
+/* A bar of a round length (1, 2, 5 x 10^k m) near a fifth of the frame. */
+static void draw_scale(gs_hud *h, double m_per_px)
+{
+    cairo_t *cr = cairo_create(h->scale);
+    cairo_set_operator(cr, CAIRO_OPERATOR_CLEAR);
+    cairo_paint(cr);
+    cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+    double want = 0.18 * h->desc.width * m_per_px, len = 1.0;
+    for (double p = 1e-2; p < 1e5; p *= 10.0)
+        for (int k = 0; k < 3; k++) {
+            double c = p * (k == 0 ? 1 : k == 1 ? 2 : 5);
+            if (c <= want)
+                len = c;
+        }
+    double px = h->px, w = len / m_per_px, x0 = px * 0.6, y0 = h->scale_h - px * 0.8;
+    if (w > h->scale_w - 2 * x0)
+        w = h->scale_w - 2 * x0;
+    cairo_set_source_rgba(cr, 0.02, 0.05, 0.08, 0.55);
+    rounded_rect(cr, 0, 0, w + 2 * x0, h->scale_h, px * 0.4);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_rectangle(cr, x0, y0, w, px * 0.25);
+    cairo_fill(cr);
+    char lab[32];
+    snprintf(lab, sizeof lab, "%g m", len);
+    text_at(cr, h->font_small, x0, px * 0.25, lab);
+    cairo_destroy(cr);
+    cairo_surface_flush(h->scale);
+}
+
+void gs_hud_draw(gs_hud *h, uint8_t *rgba, const gs_sample *s, double m_per_px)
 {
     int W = h->desc.width, H = h->desc.height, m = (int)(h->px * 0.8);
     draw_info(h, s);
@@ -185,4 +217,10 @@ void gs_hud_draw(gs_hud *h, uint8_t *rgba, const gs_sample *s)
     gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->bar),
                       cairo_image_surface_get_stride(h->bar), h->bar_w, h->bar_h,
                       W - h->bar_w - m, m);
+    if (m_per_px > 0) {
+        draw_scale(h, m_per_px);
+        gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->scale),
+                          cairo_image_surface_get_stride(h->scale), h->scale_w, h->scale_h, m,
+                          H - h->scale_h - m);
+    }
 }

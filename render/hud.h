@@ -11,7 +11,6 @@
 typedef struct gs_hud_desc {
     int width, height;          /* of the frame */
     const char *title;          /* first line; NULL -> none */
-    const char *camera_name;
     double hs_m, tp_s;
     double tension_max_n;
 } gs_hud_desc;
@@ -20,6 +19,7 @@ typedef struct gs_hud gs_hud;
 
 gs_hud *gs_hud_make(const gs_hud_desc *desc);
 void gs_hud_free(gs_hud *h);
-void gs_hud_draw(gs_hud *h, uint8_t *rgba, const gs_sample *s);
+/* m_per_px > 0 adds a scale bar (plan view: metres per pixel at the sea). */
+void gs_hud_draw(gs_hud *h, uint8_t *rgba, const gs_sample *s, double m_per_px);
 
 #endif

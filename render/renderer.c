@@ -98,7 +98,7 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
     gs_camera_init(&r->cam, &desc->camera, desc->width, desc->height);
     if (desc->hud >= 0) {
         gs_hud_desc hd = {.width = desc->width, .height = desc->height, .title = desc->title,
-                          .camera_name = gs_camera_kind_name(desc->camera.kind), .hs_m = desc->hs_m,
+                          .hs_m = desc->hs_m,
                           .tp_s = desc->tp_s, .tension_max_n = r->desc.tension_max_n};
         if (!(r->hud = gs_hud_make(&hd))) {
             gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "HUD could not be created");
@@ -340,8 +340,13 @@ int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *
     /* GL rows are bottom-up; frames are top-down (PNG, video) */
     size_t row = (size_t)w * 4;
     for (int y = 0; y < h; y++) memcpy(rgba + (size_t)y * row, r->readback + (size_t)(h - 1 - y) * row, row);
-    if (r->hud)
-        gs_hud_draw(r->hud, rgba, s);
+    if (r->hud) {
+        /* plan view: metres per pixel on the still-water plane */
+        double mpp = 0.0;
+        if (r->cam.desc.kind == GS_CAMERA_TOP)
+            mpp = 2.0 * r->cam.eye_gl[1] * tan(0.5 * r->cam.desc.fov_deg * GS_DEG) / h;
+        gs_hud_draw(r->hud, rgba, s, mpp);
+    }
     if (r->desc.overlay)
         r->desc.overlay(r->desc.overlay_user, rgba, w, h, s);
     return 0;
