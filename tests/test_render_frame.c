@@ -234,13 +234,71 @@ static void test_hud_draws_text(void **state)
     free(without);
 }
 
+/* The cable's colour follows the tension through viridis: yellow at the
+ * top of the scale (viridis(1) = #fde725), dark purple near zero (viridis(0)
+ * = #440154). Synthetic state on calm water, seen from the underwater camera
+ * (nothing between camera and cable but 13 m of water). */
+static uint8_t *cable_frame(double tension_n, double *x, double *y)
+{
+    gs_wave_field wf;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_sea_desc sd = {.hs_m = 0.0, .peak_frequency_rad_s = 0.84};
+    assert_int_equal(gs_wave_field_make(&wf, &sd, 1, &err), 0);
+    gs_sample s;
+    memset(&s, 0, sizeof s);
+    s.t_s = 1.0;
+    s.sf.down_m = 0.02;
+    s.sg.down_m = 7.02;          /* straight below: a taut 7 m cable */
+    s.tension_n = tension_n;
+    s.heading_target_rad = NAN;
+    gs_renderer *r = make_renderer(GS_CAMERA_UNDERWATER, GS_GL_BACKEND_OSMESA);
+    uint8_t *px = malloc((size_t)W * H * 4);
+    assert_int_equal(gs_renderer_frame(r, &wf, &s, px, &err), 0);
+    /* mid-cable: from the float's keel (0.05 m below its position) to the
+     * clamp on the tow strut (0.25 m forward, 0.33 m above the glider) */
+    double top = 0.02 + 0.05, bottom = 7.02 - 0.33, mid = 0.5 * (top + bottom);
+    assert_true(gs_camera_project(gs_renderer_camera(r), W, H, 0.125, 0.0, mid, x, y));
+    gs_renderer_free(r);
+    gs_wave_field_free(&wf);
+    return px;
+}
+
+/* Best score of a pixel within 2 px of (x, y). */
+static int best_near(const uint8_t *px, double x, double y, int (*score)(const uint8_t *))
+{
+    int best = -1000;
+    for (int dy = -2; dy <= 2; dy++)
+        for (int dx = -2; dx <= 2; dx++) {
+            int v = score(px + ((size_t)(lround(y) + dy) * W + (size_t)(lround(x) + dx)) * 4);
+            best = v > best ? v : best;
+        }
+    return best;
+}
+
+static int yellowness(const uint8_t *p) { return (p[0] < p[1] ? p[0] : p[1]) - p[2]; }
+static int purpleness(const uint8_t *p) { return p[0] > p[1] ? p[2] - p[1] : -1000; }
+
+static void test_cable_coloured_by_tension(void **state)
+{
+    (void)state;
+    double x, y;
+    uint8_t *hi = cable_frame(1000.0, &x, &y);
+    assert_true(best_near(hi, x, y, yellowness) > 40);
+    free(hi);
+    uint8_t *lo = cable_frame(20.0, &x, &y);
+    assert_true(best_near(lo, x, y, yellowness) < 0);
+    assert_true(best_near(lo, x, y, purpleness) > 15);
+    free(lo);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sky_above_water_below), cmocka_unit_test(test_float_where_projected),
         cmocka_unit_test(test_two_renderers_identical), cmocka_unit_test(test_osmesa_equals_egl),
         cmocka_unit_test(test_bad_sizes),             cmocka_unit_test(test_broken_shader_reports_log),
-        cmocka_unit_test(test_hud_draws_text),
+        cmocka_unit_test(test_hud_draws_text),        cmocka_unit_test(test_cable_coloured_by_tension),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
