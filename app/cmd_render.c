@@ -32,7 +32,7 @@ static const gs_cli_option RENDER_OPTIONS[] = {
     {"--no-video", NULL, "no MP4 (render.video: false)", NULL, &opt_no_video},
     {"--video", "FILE", "MP4 file name inside DIR (render.video_file)", &opt_video, NULL},
     {"--backend", "NAME", "OpenGL context: osmesa (default) or egl (render.backend)", &opt_backend, NULL},
-    {"--msaa", "N", "anti-aliasing samples: 4 (default) or 1 (off: about 1.5x faster)", &opt_msaa, NULL},
+    {"--msaa", "N", "anti-aliasing samples: 4 (default) or 1 (off: about 2x faster)", &opt_msaa, NULL},
     {NULL, NULL, NULL, NULL, NULL}};
 
 static const gs_cli_desc RENDER_CLI = {

@@ -27,6 +27,7 @@ struct gs_renderer {
     uint8_t *readback;
     double trail_ned[GS_TRAIL_MAX][2];
     int trail_n;
+    double trail_last_t_s;
     float *trail_gl;
 };
 
@@ -286,13 +287,21 @@ static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[
 
 static int update_trail(gs_renderer *r, const gs_sample *s)
 {
-    if (r->trail_n > 0 && s->t_s < 0)
-        r->trail_n = 0;
-    if (r->trail_n < GS_TRAIL_MAX) {
-        r->trail_ned[r->trail_n][0] = s->sf.north_m;
-        r->trail_ned[r->trail_n][1] = s->sf.east_m;
-        r->trail_n++;
+    if (r->trail_n > 0 && s->t_s < r->trail_last_t_s)
+        r->trail_n = 0;                   /* a new sequence */
+    r->trail_last_t_s = s->t_s;
+    if (r->trail_n == GS_TRAIL_MAX) {
+        /* full: keep every second point, so long runs keep their whole track
+         * at half the resolution (deterministic, unlike a ring) */
+        for (int i = 0; i < GS_TRAIL_MAX / 2; i++) {
+            r->trail_ned[i][0] = r->trail_ned[2 * i][0];
+            r->trail_ned[i][1] = r->trail_ned[2 * i][1];
+        }
+        r->trail_n = GS_TRAIL_MAX / 2;
     }
+    r->trail_ned[r->trail_n][0] = s->sf.north_m;
+    r->trail_ned[r->trail_n][1] = s->sf.east_m;
+    r->trail_n++;
     const double *eye = r->cam.eye_gl;
     for (int i = 0; i < r->trail_n; i++) {
         double p[3];
