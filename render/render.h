@@ -36,7 +36,7 @@ typedef struct gs_render_desc {
     double sun_elevation_deg;   /* 0 -> 40 */
     double sun_azimuth_deg;     /* compass bearing of the sun; 0 -> 140 (south-east) */
     int hud;                    /* -1 none, 0/1 drawn */
-    const gs_vehicle *vehicle;  /* umbilical length for the slack shape; NULL -> paper */
+    const gs_vehicle *vehicle;  /* draft, umbilical length; NULL or unresolved -> paper */
     double hs_m, tp_s;          /* sea state for the HUD text (0 = calm) */
     const char *title;          /* HUD title line, e.g. the scene name; NULL -> none */
     gs_frame_overlay_fn overlay;

@@ -138,6 +138,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     gs_sim *sim = gs_sim_make(d->sim, err);
     if (!sim)
         return -1;
+    rd.vehicle = &gs_sim_get_desc(sim)->vehicle;   /* defaults resolved */
     gs_renderer *r = gs_renderer_make(&rd, err);
     if (!r) {
         gs_sim_free(sim);
@@ -205,6 +206,7 @@ int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs,
     gs_sim *sim = gs_sim_make(simd, err);
     if (!sim)
         return -1;
+    rd.vehicle = &gs_sim_get_desc(sim)->vehicle;   /* defaults resolved */
     gs_renderer *r = gs_renderer_make(&rd, err);
     int rc = r ? 0 : -1;
     stepper st;

@@ -49,8 +49,8 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
                   gs_error *err);
 
 /* Simulates from 0 to t_s and renders that instant into rgba
- * (width*height*4, top row first); desc overrides the settings' mapping
- * when non-NULL. */
+ * (width*height*4, top row first), without the HUD (text is a separate
+ * concern for image baselines) and with the camera unsmoothed. */
 int gs_render_scene_frame(const gs_sim_desc *sim, const gs_render_settings *rs, double t_s,
                           uint8_t *rgba, gs_error *err);
 

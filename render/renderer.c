@@ -80,7 +80,9 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
         return NULL;
     }
     r->desc = *desc;
-    r->vehicle = desc->vehicle ? *desc->vehicle : gs_vehicle_paper();
+    /* an unresolved (zero) vehicle means the paper's, as in gs_sim_make */
+    r->vehicle = desc->vehicle && desc->vehicle->umbilical.length_m > 0 ? *desc->vehicle
+                                                                        : gs_vehicle_paper();
     if (r->desc.tension_max_n <= 0)
         r->desc.tension_max_n = 1000.0;
     double sun_el = (desc->sun_elevation_deg != 0 ? desc->sun_elevation_deg : 40.0) * GS_DEG;

@@ -17,11 +17,13 @@
 
 #include "../render/gl_util.h"
 #include "../render/render.h"
+#include "../render/render_run.h"
 #include "../sim/sim.h"
 
 enum { W = 320, H = 180 };
 
 typedef struct fixture {
+    gs_sim_desc desc;
     gs_sim *sim;
     gs_sample s;
 } fixture;
@@ -39,6 +41,7 @@ static int setup(void **state)
     d.sea.peak_frequency_rad_s = 0.84;
     gs_error err;
     memset(&err, 0, sizeof err);
+    f->desc = d;
     f->sim = gs_sim_make(&d, &err);
     assert_non_null(f->sim);
     while (!gs_sim_done(f->sim)) assert_int_equal(gs_sim_step(f->sim, &err), 0);
@@ -292,6 +295,30 @@ static void test_cable_coloured_by_tension(void **state)
     free(lo);
 }
 
+/* The single-frame entry point (simulate to t, render) gives the frame the
+ * renderer gives for the state at t. */
+static void test_scene_frame_matches(void **state)
+{
+    fixture *f = *state;
+    gs_render_settings rs;
+    memset(&rs, 0, sizeof rs);
+    rs.width = W;
+    rs.height = H;
+    uint8_t *a = malloc((size_t)W * H * 4);
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    assert_int_equal(gs_render_scene_frame(&f->desc, &rs, 1.0, a, &err), 0);
+    gs_renderer *r = make_renderer(GS_CAMERA_FOLLOW, GS_GL_BACKEND_OSMESA);
+    uint8_t *b = render(f, r);
+    gs_renderer_free(r);
+    assert_memory_equal(a, b, (size_t)W * H * 4);
+    snprintf(rs.camera, sizeof rs.camera, "orbit");
+    assert_int_equal(gs_render_scene_frame(&f->desc, &rs, 1.0, a, &err), -1);
+    assert_string_equal(err.key, "render.camera");
+    free(a);
+    free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -299,6 +326,7 @@ int main(void)
         cmocka_unit_test(test_two_renderers_identical), cmocka_unit_test(test_osmesa_equals_egl),
         cmocka_unit_test(test_bad_sizes),             cmocka_unit_test(test_broken_shader_reports_log),
         cmocka_unit_test(test_hud_draws_text),        cmocka_unit_test(test_cable_coloured_by_tension),
+        cmocka_unit_test(test_scene_frame_matches),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
