@@ -21,14 +21,6 @@ int gs_key_error(gs_error *err, const gs_ynode *n, const char *key, const char *
     return gs_error_set(err, GS_ERR_INPUT, n ? n->origin : NULL, n ? n->line : 0, key, "%s", msg);
 }
 
-static const char *kind_name(const gs_ynode *n)
-{
-    if (n->kind == GS_YNODE_MAP) return "a section (key: value map)";
-    if (n->kind == GS_YNODE_SEQ) return "a list";
-    if (gs_ynode_is_null(n)) return "nothing (empty value)";
-    return n->quoted ? "a quoted string" : "a string";
-}
-
 /* YAML's own spellings of infinity and not-a-number. */
 static int is_yaml_nonfinite(const char *t)
 {
@@ -39,10 +31,49 @@ static int is_yaml_nonfinite(const char *t)
     return 0;
 }
 
+/* What a plain scalar reads as in YAML (1.2 core schema): a number or a
+ * boolean, else a string. */
+static int scalar_is_number(const char *t)
+{
+    if (is_yaml_nonfinite(t)) return 1;
+    char *end;
+    strtod(t, &end);
+    return end != t && !*end && t[0] != ' ' && t[0] != '\t';
+}
+
+static int scalar_is_bool(const char *t)
+{
+    static const char *const words[] = {"true", "True", "TRUE", "false", "False", "FALSE", NULL};
+    for (int i = 0; words[i]; i++)
+        if (!strcmp(t, words[i])) return 1;
+    return 0;
+}
+
+/* The YAML type of n, with the value when it is short, for "expected X, got
+ * Y" messages: a user who wrote "schedule: 20" is told it is the number 20. */
+static const char *kind_name(const gs_ynode *n, char *buf, size_t size)
+{
+    if (n->kind == GS_YNODE_MAP) return "a mapping (a section of key: value pairs)";
+    if (n->kind == GS_YNODE_SEQ) return "a sequence (a list)";
+    if (gs_ynode_is_null(n)) return "nothing (empty value)";
+    const char *what = n->quoted ? "the quoted string"
+                       : scalar_is_number(n->text) ? "the number"
+                       : scalar_is_bool(n->text)   ? "the boolean"
+                                                   : "the string";
+    if (strlen(n->text) > 40) snprintf(buf, size, "%s '%.37s...'", what, n->text);
+    else if (n->quoted || !strcmp(what, "the string")) snprintf(buf, size, "%s '%s'", what, n->text);
+    else snprintf(buf, size, "%s %s", what, n->text);
+    return buf;
+}
+
 int gs_key_number(const gs_ynode *n, const char *key, double *out, gs_error *err)
 {
+    char kb[80];
+    if (n->kind == GS_YNODE_SCALAR && n->quoted && scalar_is_number(n->text))
+        return gs_key_error(err, n, key, "expected a number, got %s (write it without quotes)",
+                            kind_name(n, kb, sizeof kb));
     if (n->kind != GS_YNODE_SCALAR || n->quoted || gs_ynode_is_null(n))
-        return gs_key_error(err, n, key, "expected a number, got %s", kind_name(n));
+        return gs_key_error(err, n, key, "expected a number, got %s", kind_name(n, kb, sizeof kb));
     const char *t = n->text;
     if (is_yaml_nonfinite(t))
         return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
@@ -50,7 +81,7 @@ int gs_key_number(const gs_ynode *n, const char *key, double *out, gs_error *err
     errno = 0;
     double v = strtod(t, &end);
     if (end == t || *end || (t[0] == ' ' || t[0] == '\t'))
-        return gs_key_error(err, n, key, "expected a number, got '%s'", t);
+        return gs_key_error(err, n, key, "expected a number, got %s", kind_name(n, kb, sizeof kb));
     if (!isfinite(v) || errno == ERANGE)
         return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
     *out = v;
@@ -59,21 +90,23 @@ int gs_key_number(const gs_ynode *n, const char *key, double *out, gs_error *err
 
 static int parse_int64(const gs_ynode *n, const char *key, long long *out, gs_error *err)
 {
+    char kb[80];
     if (n->kind != GS_YNODE_SCALAR || n->quoted || gs_ynode_is_null(n))
-        return gs_key_error(err, n, key, "expected an integer, got %s", kind_name(n));
+        return gs_key_error(err, n, key, "expected an integer, got %s", kind_name(n, kb, sizeof kb));
     char *end;
     errno = 0;
     long long v = strtoll(n->text, &end, 10);
     if (end == n->text || *end || errno == ERANGE)
-        return gs_key_error(err, n, key, "expected an integer, got '%s'", n->text);
+        return gs_key_error(err, n, key, "expected an integer, got %s", kind_name(n, kb, sizeof kb));
     *out = v;
     return 0;
 }
 
 static int parse_uint64(const gs_ynode *n, const char *key, uint64_t *out, gs_error *err)
 {
+    char kb[80];
     if (n->kind != GS_YNODE_SCALAR || n->quoted || gs_ynode_is_null(n))
-        return gs_key_error(err, n, key, "expected a non-negative integer, got %s", kind_name(n));
+        return gs_key_error(err, n, key, "expected a non-negative integer, got %s", kind_name(n, kb, sizeof kb));
     const char *t = n->text;
     char *end;
     errno = 0;
@@ -86,6 +119,7 @@ static int parse_uint64(const gs_ynode *n, const char *key, uint64_t *out, gs_er
 
 static int parse_bool(const gs_ynode *n, const char *key, int *out, gs_error *err)
 {
+    char kb[80];
     static const char *const yes[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON", NULL};
     static const char *const no[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF", NULL};
     if (n->kind == GS_YNODE_SCALAR && !n->quoted) {
@@ -94,15 +128,16 @@ static int parse_bool(const gs_ynode *n, const char *key, int *out, gs_error *er
         for (int i = 0; no[i]; i++)
             if (!strcmp(n->text, no[i])) return *out = 0, 0;
         if (!gs_ynode_is_null(n))
-            return gs_key_error(err, n, key, "expected true or false, got '%s'", n->text);
+            return gs_key_error(err, n, key, "expected true or false, got %s", kind_name(n, kb, sizeof kb));
     }
-    return gs_key_error(err, n, key, "expected true or false, got %s", kind_name(n));
+    return gs_key_error(err, n, key, "expected true or false, got %s", kind_name(n, kb, sizeof kb));
 }
 
 static int parse_string(const gs_ynode *n, const char *key, const char **out, gs_error *err)
 {
+    char kb[80];
     if (n->kind != GS_YNODE_SCALAR || gs_ynode_is_null(n))
-        return gs_key_error(err, n, key, "expected a string, got %s", kind_name(n));
+        return gs_key_error(err, n, key, "expected a string, got %s", kind_name(n, kb, sizeof kb));
     *out = n->text;
     return 0;
 }
@@ -152,8 +187,9 @@ void gs_path_relative_to(const char *base_file, const char *rel, char *out, size
 /* [[t_s, rudder_deg], ...], times increasing, into a gs_control_desc. */
 static int parse_schedule(const gs_ynode *n, const char *key, gs_control_desc *c, gs_error *err)
 {
+    char kb[80];
     if (n->kind != GS_YNODE_SEQ)
-        return gs_key_error(err, n, key, "expected a list of [t_s, rudder_deg] pairs, got %s", kind_name(n));
+        return gs_key_error(err, n, key, "expected a list of [t_s, rudder_deg] pairs, got %s", kind_name(n, kb, sizeof kb));
     if (n->n < 1) return gs_key_error(err, n, key, "the schedule is empty");
     if (n->n > GS_SCHEDULE_MAX)
         return gs_key_error(err, n, key, "at most %d schedule entries, got %d", GS_SCHEDULE_MAX, n->n);
@@ -163,7 +199,7 @@ static int parse_schedule(const gs_ynode *n, const char *key, gs_control_desc *c
         snprintf(ekey, sizeof ekey, "%.120s[%d]", key, i);
         if (e->kind != GS_YNODE_SEQ || e->n != 2)
             return gs_key_error(err, e, ekey, "expected a pair [t_s, rudder_deg], got %s",
-                                e->kind == GS_YNODE_SEQ ? "a list of another length" : kind_name(e));
+                                e->kind == GS_YNODE_SEQ ? "a list of another length" : kind_name(e, kb, sizeof kb));
         double t = 0, deg = 0;
         if (gs_key_number(e->items[0], ekey, &t, err) || gs_key_number(e->items[1], ekey, &deg, err))
             return -1;
@@ -298,6 +334,7 @@ static const gs_key_spec *closest(const gs_keys_desc *d, const char *rel, const 
 
 static int apply_map(const gs_keys_desc *d, const gs_ynode *map, const char *parent, gs_error *err)
 {
+    char kb[80];
     for (int i = 0; i < map->n; i++) {
         char rel[256], full[400];
         snprintf(rel, sizeof rel, "%s%s", parent, map->keys[i]);
@@ -316,7 +353,7 @@ static int apply_map(const gs_keys_desc *d, const gs_ynode *map, const char *par
         if (s->type == GS_KEY_SECTION) {
             if (v->kind != GS_YNODE_MAP) {
                 if (gs_ynode_is_null(v)) continue;  /* "render:" with nothing below */
-                return gs_key_error(err, v, full, "expected a section of keys, got %s", kind_name(v));
+                return gs_key_error(err, v, full, "expected a section of keys, got %s", kind_name(v, kb, sizeof kb));
             }
             char sub[260];
             snprintf(sub, sizeof sub, "%s.", rel);
@@ -330,11 +367,12 @@ static int apply_map(const gs_keys_desc *d, const gs_ynode *map, const char *par
 
 int gs_keys_apply(const gs_keys_desc *d, const gs_ynode *map, gs_error *err)
 {
+    char kb[80];
     if (map->kind != GS_YNODE_MAP) {
         if (gs_ynode_is_null(map)) return 0;
         char key[128] = "";
         if (d->prefix) snprintf(key, sizeof key, "%.*s", (int)strcspn(d->prefix, "."), d->prefix);
-        return gs_key_error(err, map, key[0] ? key : NULL, "expected a section of keys, got %s", kind_name(map));
+        return gs_key_error(err, map, key[0] ? key : NULL, "expected a section of keys, got %s", kind_name(map, kb, sizeof kb));
     }
     return apply_map(d, map, "", err);
 }
@@ -400,4 +438,16 @@ void gs_keys_write_members(const gs_keys_desc *d, gs_json *j, const char *parent
             write_value(s, d->base, j);
         }
     }
+}
+
+int gs_keys_write_member(const gs_keys_desc *d, gs_json *j, const char *name)
+{
+    for (int i = 0; i < d->nspecs; i++) {
+        const gs_key_spec *s = &d->specs[i];
+        if (strcmp(s->name, name) || s->type == GS_KEY_SECTION || s->type == GS_KEY_SKIP) continue;
+        gs_json_key(j, leaf(s->name));
+        write_value(s, d->base, j);
+        return 0;
+    }
+    return -1;
 }

@@ -60,6 +60,10 @@ int gs_keys_apply(const gs_keys_desc *d, const gs_ynode *map, gs_error *err);
  * caller writes the enclosing braces (and may add members of its own). */
 void gs_keys_write_members(const gs_keys_desc *d, gs_json *j, const char *parent);
 
+/* Writes one key of the table (its leaf name and value, in file units);
+ * returns -1 if the table has no such key. */
+int gs_keys_write_member(const gs_keys_desc *d, gs_json *j, const char *name);
+
 /* Single-value readers; key is the full name for messages. */
 int gs_key_number(const gs_ynode *n, const char *key, double *out, gs_error *err);
 int gs_key_range(const gs_ynode *n, const char *key, double v, double min, double max,

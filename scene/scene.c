@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "../sim/constants.h"
+#include "file_ref.h"
 #include "keys.h"
 #include "scene_internal.h"
 #include "vehicle_file.h"
@@ -106,7 +107,7 @@ static const gs_key_spec SCENE_KEYS[] = {
     CHOICE("render.backend", render.backend, BACKENDS),
     CHOICE("render.layout", render.layout, LAYOUTS),
     NUM("render.start_s", render.start_s, 0, 1e6, 0),
-    NUM("render.end_s", render.end_s, 0, 1e6, 0),
+    NUM("render.end_s", render.end_s, 0, 1e6, OPEN_LO),
 };
 #define N_SCENE_KEYS ((int)(sizeof SCENE_KEYS / sizeof SCENE_KEYS[0]))
 
@@ -170,6 +171,35 @@ static int is_later(const gs_ynode *a, const gs_ynode *b)
     return a->line >= b->line;
 }
 
+/* The renderer makes duration x fps frames at whole-number video rates and
+ * draws [start_s, end_s] of the run, so both are checked here, where the
+ * line of the offending key (or its --set) is still known. */
+static int check_render(const gs_scene *sc, const gs_ynode *root, gs_error *err)
+{
+    const gs_render_settings *r = &sc->render;
+    const gs_ynode *fps = gs_ytree_find(root, "render.fps");
+    if (fps && r->fps != floor(r->fps))
+        return gs_key_error(err, fps, "render.fps",
+                            "must be a whole number of frames per second (the video's frame rate), got %g",
+                            r->fps);
+    const gs_ynode *start = gs_ytree_find(root, "render.start_s");
+    const gs_ynode *end = gs_ytree_find(root, "render.end_s");
+    double duration = sc->sim.duration_s;
+    if (end && r->end_s > duration)
+        return gs_key_error(err, end, "render.end_s", "%g s is after the end of the run (sim.duration_s = %g s)",
+                            r->end_s, duration);
+    if (start && end && r->start_s >= r->end_s) {
+        int end_later = is_later(end, start);
+        return gs_key_error(err, end_later ? end : start, end_later ? "render.end_s" : "render.start_s",
+                            "render.start_s (%g s) must be before render.end_s (%g s)", r->start_s, r->end_s);
+    }
+    if (start && !end && r->start_s >= duration)
+        return gs_key_error(err, start, "render.start_s",
+                            "%g s leaves nothing to render: the run ends at sim.duration_s = %g s", r->start_s,
+                            duration);
+    return 0;
+}
+
 /* Rules that involve more than one key. */
 static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
 {
@@ -224,9 +254,7 @@ static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
             return error_at(root, "sim.output_period_s", path, err,
                             "must be a whole multiple of sim.dt_s");
     }
-    if (sc->render.end_s > 0 && sc->render.end_s <= sc->render.start_s)
-        return error_at(root, "render.end_s", path, err, "must be after render.start_s");
-    return 0;
+    return check_render(sc, root, err);
 }
 
 /* Where the vehicle comes from when the scene names none: the shipped file,
@@ -248,19 +276,51 @@ static void default_vehicle_file(char *out, size_t size)
     else out[0] = '\0';
 }
 
+/* A named file's errors carry its naming line: "cannot open" at the scene
+ * line, errors inside it at its own line with the naming line added. */
 static int load_vehicle(gs_scene *sc, const gs_ynode *root, gs_error *err)
 {
     gs_vehicle_values vv;
     memset(&vv, 0, sizeof vv);
     /* Fields a file leaves out keep the paper's value. */
     vv.v = gs_vehicle_paper();
+    gs_file_ref ref;
+    memset(&ref, 0, sizeof ref);
+    const gs_ynode *named = gs_ytree_find(root, "vehicle.file");
+    if (named) {
+        gs_file_ref_set(&ref, named, "vehicle.file", sc->vehicle_file);
+        if (gs_file_ref_check_readable(&ref, "vehicle file", err)) return -1;
+    }
     if (!sc->vehicle_file[0]) default_vehicle_file(sc->vehicle_file, sizeof sc->vehicle_file);
-    if (sc->vehicle_file[0] && gs_vehicle_file_load(&vv, sc->vehicle_file, err)) return -1;
+    if (sc->vehicle_file[0] && gs_vehicle_file_load(&vv, sc->vehicle_file, err)) {
+        gs_file_ref_annotate(&ref, err);
+        return -1;
+    }
     const gs_ynode *section = gs_ytree_get(root, "vehicle");
     if (section && gs_vehicle_apply_overrides(&vv, section, err)) return -1;
-    if (gs_vehicle_load_polar(&vv, err)) return -1;
+    if (gs_vehicle_load_polar(&vv, err)) {
+        /* The polar was named in the vehicle file: say where that came from. */
+        if (!strcmp(vv.polar_ref.origin, sc->vehicle_file)) gs_file_ref_annotate(&ref, err);
+        return -1;
+    }
     sc->sim.vehicle = vv.v;
     snprintf(sc->polar_file, sizeof sc->polar_file, "%s", vv.polar_file);
+    return 0;
+}
+
+static int load_rao(gs_scene *sc, const gs_ynode *root, gs_error *err)
+{
+    if (!sc->rao_file[0]) return 0;
+    gs_file_ref ref;
+    gs_file_ref_set(&ref, gs_ytree_find(root, "sea.rao_file"), "sea.rao_file", sc->rao_file);
+    if (gs_file_ref_check_readable(&ref, "WAMIT file", err)) return -1;
+    if (gs_rao_data_load_wamit(&sc->rao, sc->rao_file, 1.0, err)) {
+        if (err) err->kind = GS_ERR_INPUT;
+        gs_file_ref_annotate(&ref, err);
+        return -1;
+    }
+    sc->rao_loaded = 1;
+    sc->sim.loads.rao = &sc->rao;
     return 0;
 }
 
@@ -290,18 +350,7 @@ static int load_tree(gs_scene *sc, gs_ynode *root, const char *const *sets, int 
     gs_keys_desc d = gs_scene_keys(sc);
     if (gs_keys_apply(&d, root, err)) return -1;
     if (check_rules(sc, root, err)) return -1;
-    if (load_vehicle(sc, root, err)) return -1;
-    if (sc->rao_file[0]) {
-        if (gs_rao_data_load_wamit(&sc->rao, sc->rao_file, 1.0, err)) {
-            if (err) {
-                err->kind = GS_ERR_INPUT;
-                if (!err->file[0]) snprintf(err->file, sizeof err->file, "%s", sc->rao_file);
-            }
-            return -1;
-        }
-        sc->rao_loaded = 1;
-        sc->sim.loads.rao = &sc->rao;
-    }
+    if (load_vehicle(sc, root, err) || load_rao(sc, root, err)) return -1;
     return sim_check(sc, root, err);
 }
 

@@ -2,6 +2,7 @@
 #include "vehicle_file.h"
 
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "../sim/constants.h"
@@ -60,6 +61,16 @@ static const gs_key_spec VEHICLE_KEYS[] = {
 };
 #define N_VEHICLE_KEYS ((int)(sizeof VEHICLE_KEYS / sizeof VEHICLE_KEYS[0]))
 
+/* Remembers where glider.foil_polar_file was written, if root has it. */
+static void note_polar_ref(gs_vehicle_values *vv, const gs_ynode *root, const char *prefix)
+{
+    const gs_ynode *n = gs_ytree_find(root, "glider.foil_polar_file");
+    if (!n) return;
+    char key[128];
+    snprintf(key, sizeof key, "%sglider.foil_polar_file", prefix);
+    gs_file_ref_set(&vv->polar_ref, n, key, vv->polar_file);
+}
+
 int gs_vehicle_file_load(gs_vehicle_values *vv, const char *path, gs_error *err)
 {
     gs_ynode *root = gs_ytree_load_file(path, err);
@@ -71,6 +82,7 @@ int gs_vehicle_file_load(gs_vehicle_values *vv, const char *path, gs_error *err)
     else {
         gs_keys_desc d = {VEHICLE_KEYS, N_VEHICLE_KEYS - 1, "", vv};
         rc = gs_keys_apply(&d, root, err);
+        if (rc == 0) note_polar_ref(vv, root, "");
     }
     gs_ytree_free(root);
     return rc;
@@ -79,15 +91,25 @@ int gs_vehicle_file_load(gs_vehicle_values *vv, const char *path, gs_error *err)
 int gs_vehicle_apply_overrides(gs_vehicle_values *vv, const gs_ynode *section, gs_error *err)
 {
     gs_keys_desc d = {VEHICLE_KEYS, N_VEHICLE_KEYS, "vehicle.", vv};
-    return gs_keys_apply(&d, section, err);
+    if (gs_keys_apply(&d, section, err)) return -1;
+    note_polar_ref(vv, section, "vehicle.");
+    return 0;
 }
 
 int gs_vehicle_load_polar(gs_vehicle_values *vv, gs_error *err)
 {
     if (!vv->polar_file[0]) return 0;
+    gs_file_ref ref = vv->polar_ref;
+    if (strcmp(ref.path, vv->polar_file)) {
+        /* Not filled by a file load (a caller set polar_file itself). */
+        memset(&ref, 0, sizeof ref);
+        snprintf(ref.path, sizeof ref.path, "%s", vv->polar_file);
+    }
+    if (gs_file_ref_check_readable(&ref, "polar file", err)) return -1;
     if (gs_polar_load_csv(&vv->v.sg.foil_polar, vv->polar_file, err)) {
         if (err && !err->file[0]) snprintf(err->file, sizeof err->file, "%s", vv->polar_file);
         if (err) err->kind = GS_ERR_INPUT;
+        gs_file_ref_annotate(&ref, err);
         return -1;
     }
     return 0;

@@ -7,6 +7,10 @@
 
 /* Writes text to <build>/scene_tests/<name>.yaml; returns the path (static buffer). */
 const char *scene_test_write(const char *name, const char *text);
+/* Writes text to <build>/scene_tests/<file_name> (any extension); returns the path (static buffer). */
+const char *scene_test_write_file(const char *file_name, const char *text);
+/* The folder the files go to, through realpath() (static buffer). */
+const char *scene_test_dir_real(void);
 /* Loads text as a scene with optional --set values; returns gs_scene_load's result. */
 int scene_test_load(gs_scene *sc, const char *name, const char *text, const char *const *sets, int nsets,
                     gs_error *err);

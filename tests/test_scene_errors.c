@@ -1,12 +1,14 @@
 /* test_scene_errors: every class of bad scene input is rejected with the
  * file, the line (libyaml's mark, 1-based), the key path and a message that
  * says what is wrong; --set errors say "--set" instead of file:line. */
+#define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 #include <cmocka.h>
 
 #include "../scene/scene.h"
@@ -15,7 +17,7 @@
 typedef struct bad_case {
     const char *name;
     const char *text;
-    const char *set;        /* one --set, or NULL */
+    const char *set;        /* one --set, or NULL; the error is at it when line is 0 */
     int line;               /* expected line; 0 = none / --set */
     const char *key;        /* expected key ("" = none) */
     const char *message;    /* substring of the message */
@@ -32,14 +34,30 @@ static const bad_case CASES[] = {
     {"unknown_vehicle_key", OK_SIM "vehicle:\n  glider:\n    mass: 3\n", NULL, 5, "vehicle.glider.mass",
      "did you mean vehicle.glider.mass_kg?"},
     /* wrong type */
-    {"string_for_number", OK_SIM "sea:\n  hs_m: high\n", NULL, 4, "sea.hs_m", "expected a number, got 'high'"},
-    {"quoted_number", OK_SIM "sea:\n  hs_m: \"1.5\"\n", NULL, 4, "sea.hs_m", "expected a number, got a quoted"},
-    {"list_for_number", "sim:\n  duration_s: [1, 2]\n", NULL, 2, "sim.duration_s", "expected a number, got a list"},
-    {"float_for_int", OK_SIM "sea:\n  components: 12.5\n", NULL, 4, "sea.components", "expected an integer"},
-    {"bad_bool", OK_SIM "sea:\n  diffraction: maybe\n", NULL, 4, "sea.diffraction", "expected true or false"},
+    {"string_for_number", OK_SIM "sea:\n  hs_m: high\n", NULL, 4, "sea.hs_m", "expected a number, got the string 'high'"},
+    {"quoted_number", OK_SIM "sea:\n  hs_m: \"1.5\"\n", NULL, 4, "sea.hs_m", "got the quoted string '1.5' (write it without quotes)"},
+    {"list_for_number", "sim:\n  duration_s: [1, 2]\n", NULL, 2, "sim.duration_s", "expected a number, got a sequence (a list)"},
+    {"float_for_int", OK_SIM "sea:\n  components: 12.5\n", NULL, 4, "sea.components",
+     "expected an integer, got the number 12.5"},
+    {"bad_bool", OK_SIM "sea:\n  diffraction: maybe\n", NULL, 4, "sea.diffraction", "expected true or false, got the string 'maybe'"},
     {"bad_choice", OK_SIM "render:\n  camera: drone\n", NULL, 4, "render.camera",
      "must be one of follow|side|top|underwater"},
-    {"section_is_scalar", OK_SIM "sea: 3\n", NULL, 3, "sea", "expected a section"},
+    {"section_is_scalar", OK_SIM "sea: 3\n", NULL, 3, "sea", "expected a section of keys, got the number 3"},
+    /* the YAML type is named as YAML has it: a number is not "a string" */
+    {"schedule_number", "sim: {duration_s: 10}\ncontrol:\n  schedule: 20\n", NULL, 3, "control.schedule",
+     "expected a list of [t_s, rudder_deg] pairs, got the number 20"},
+    {"schedule_map", "sim: {duration_s: 10}\ncontrol:\n  schedule: {t: 0}\n", NULL, 3, "control.schedule",
+     "got a mapping"},
+    {"schedule_bool", "sim: {duration_s: 10}\ncontrol:\n  schedule: true\n", NULL, 3, "control.schedule",
+     "got the boolean true"},
+    {"schedule_string", "sim: {duration_s: 10}\ncontrol:\n  schedule: left\n", NULL, 3, "control.schedule",
+     "got the string 'left'"},
+    {"schedule_entry_number", "sim: {duration_s: 10}\ncontrol:\n  schedule: [5]\n", NULL, 3,
+     "control.schedule[0]", "expected a pair [t_s, rudder_deg], got the number 5"},
+    {"list_for_section", OK_SIM "render: [1, 2]\n", NULL, 3, "render", "got a sequence (a list)"},
+    {"camera_number", OK_SIM "render:\n  camera: 3\n", NULL, 4, "render.camera", "must be one of"},
+    {"set_number_for_section", OK_SIM, "sim=5", 0, "sim", "expected a section of keys, got the number 5"},
+    {"set_schedule_number", OK_SIM, "control.schedule=20", 0, "control.schedule", "got the number 20"},
     {"negative_seed", "sim:\n  duration_s: 10\n  seed: -1\n", NULL, 3, "sim.seed", "non-negative integer"},
     /* missing required value */
     {"missing_duration", "sim:\n  dt_s: 0.01\n", NULL, 1, "sim.duration_s", "missing required value"},
@@ -55,6 +73,23 @@ static const bad_case CASES[] = {
     {"components_big", OK_SIM "sea:\n  components: 5000\n", NULL, 4, "sea.components", "got 5000"},
     {"odd_width", OK_SIM "render:\n  width: 641\n", NULL, 4, "render.width", "must be even"},
     {"fps_zero", OK_SIM "render:\n  fps: 0\n", NULL, 4, "render.fps", "must be in (0"},
+    /* the video needs whole frames per second (frames = duration x fps) */
+    {"fps_fraction", OK_SIM "render:\n  width: 640\n  fps: 30.5\n", NULL, 5, "render.fps",
+     "must be a whole number of frames per second"},
+    {"set_fps_fraction", OK_SIM "render:\n  fps: 30\n", "render.fps=29.97", 0, "render.fps", "got 29.97"},
+    /* the rendered span lies inside the run */
+    {"end_after_run", OK_SIM "render:\n  end_s: 12\n", NULL, 4, "render.end_s",
+     "after the end of the run (sim.duration_s = 10 s)"},
+    {"set_end_after_run", OK_SIM, "render.end_s=10.5", 0, "render.end_s", "after the end of the run"},
+    {"start_after_end", OK_SIM "render:\n  start_s: 6\n  end_s: 4\n", NULL, 5, "render.end_s",
+     "render.start_s (6 s) must be before render.end_s (4 s)"},
+    {"start_equals_end", OK_SIM "render:\n  end_s: 4\n  start_s: 4\n", NULL, 5, "render.start_s",
+     "must be before"},
+    {"start_negative", OK_SIM "render:\n  start_s: -1\n", NULL, 4, "render.start_s", "must be in [0, 1e+06]"},
+    {"end_zero", OK_SIM "render:\n  end_s: 0\n", NULL, 4, "render.end_s", "must be in (0, 1e+06]"},
+    {"start_at_run_end", OK_SIM "render:\n  start_s: 10\n", NULL, 4, "render.start_s", "nothing to render"},
+    {"set_duration_below_end", "sim:\n  duration_s: 100\nrender:\n  end_s: 50\n", "sim.duration_s=20", 4,
+     "render.end_s", "(sim.duration_s = 20 s)"},
     {"output_period", "sim:\n  duration_s: 10\n  output_period_s: 0.015\n", NULL, 3, "sim.output_period_s",
      "whole multiple of sim.dt_s"},
     {"schedule_order", "sim: {duration_s: 10}\ncontrol:\n  schedule:\n    - [0, 20]\n    - [0, -50]\n", NULL, 5,
@@ -112,7 +147,7 @@ static int check_case(const bad_case *c)
     if (strcmp(err.key, c->key)) return print_error("%s: key '%s', expected '%s': %s\n", c->name, err.key, c->key, where), 1;
     if (!strstr(err.message, c->message))
         return print_error("%s: message '%s' lacks '%s'\n", c->name, err.message, c->message), 1;
-    if (c->set) {
+    if (c->set && c->line == 0) {
         if (strcmp(err.file, "--set")) return print_error("%s: file '%s', expected --set\n", c->name, err.file), 1;
     } else if (!strstr(err.file, c->name)) {
         return print_error("%s: file '%s' is not the scene\n", c->name, err.file), 1;
@@ -144,19 +179,144 @@ static void test_unreadable_files(void **state)
     assert_string_equal(err.file, "scenes");
     assert_non_null(strstr(err.message, "folder"));
 
-    /* A vehicle file that does not exist is named relative to the scene. */
-    assert_int_equal(scene_test_load(&sc, "missing_vehicle", OK_SIM "vehicle:\n  file: nope.yaml\n", NULL, 0,
-                                     &err), -1);
-    assert_non_null(strstr(err.file, "scene_tests/nope.yaml"));
-    assert_non_null(strstr(err.message, "cannot read"));
+}
 
-    /* An error inside the vehicle file points into that file. */
+/* Loads a scene that must fail; returns the formatted error. */
+static const char *load_fails(const char *name, const char *text, const char *set, gs_error *err)
+{
+    static char buf[1600];
+    gs_scene sc;
+    const char *sets[1] = {set};
+    if (scene_test_load(&sc, name, text, sets, set ? 1 : 0, err) == 0) {
+        gs_scene_free(&sc);
+        fail_msg("%s: loaded, expected an error", name);
+    }
+    assert_int_equal(err->kind, GS_ERR_INPUT);
+    gs_error_format(err, buf, (int)sizeof buf);
+    return buf;
+}
+
+/* A file named inside a scene that cannot be opened is reported at the line
+ * and key that named it, with the name as written and the path it resolved
+ * to (relative to the naming file, not the working directory). */
+static void test_named_file_missing(void **state)
+{
+    (void)state;
+    gs_error err;
+    char want[2400];
+    const char *dir = scene_test_dir_real();
+
+    const char *got = load_fails("rao_missing", OK_SIM "sea:\n  hs_m: 0\n  rao_file: nofile.3\n", NULL, &err);
+    snprintf(want, sizeof want,
+             "%s/scene_tests/rao_missing.yaml:5: sea.rao_file: cannot open WAMIT file 'nofile.3' "
+             "(resolved to %s/nofile.3): No such file or directory", GS_TEST_BINARY_DIR, dir);
+    assert_string_equal(got, want);
+
+    got = load_fails("vehicle_missing", OK_SIM "vehicle:\n  file: nofile.yaml\n", NULL, &err);
+    snprintf(want, sizeof want,
+             "%s/scene_tests/vehicle_missing.yaml:4: vehicle.file: cannot open vehicle file 'nofile.yaml' "
+             "(resolved to %s/nofile.yaml): No such file or directory", GS_TEST_BINARY_DIR, dir);
+    assert_string_equal(got, want);
+
+    /* "sub/.." is cleaned up in the resolved path when the folder exists. */
+    got = load_fails("vehicle_dotdot", OK_SIM "vehicle:\n  file: ../scene_tests/nofile.yaml\n", NULL, &err);
+    snprintf(want, sizeof want, "(resolved to %s/nofile.yaml)", dir);
+    assert_non_null(strstr(got, want));
+
+    /* A folder is not a vehicle file. */
+    got = load_fails("vehicle_folder", OK_SIM "vehicle:\n  file: .\n", NULL, &err);
+    assert_int_equal(err.line, 4);
+    assert_string_equal(err.key, "vehicle.file");
+    assert_non_null(strstr(got, "it is a folder"));
+
+    /* From --set: relative to the working directory, reported at the --set. */
+    got = load_fails("rao_missing_set", OK_SIM, "sea.rao_file=no/such.3", &err);
+    char cwd[1024];
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    snprintf(want, sizeof want, "--set: sea.rao_file: cannot open WAMIT file 'no/such.3' (resolved to %s/no/such.3)",
+             cwd);
+    assert_non_null(strstr(got, want));
+
+    /* A polar named in a scene's vehicle: override: at that scene line. */
+    got = load_fails("polar_missing_scene", OK_SIM "vehicle:\n  glider:\n    foil_polar_file: p.csv\n", NULL, &err);
+    snprintf(want, sizeof want,
+             "%s/scene_tests/polar_missing_scene.yaml:5: vehicle.glider.foil_polar_file: cannot open polar file "
+             "'p.csv' (resolved to %s/p.csv): No such file or directory", GS_TEST_BINARY_DIR, dir);
+    assert_string_equal(got, want);
+}
+
+/* The shipped vehicle file copied next to a scene: its relative polar path
+ * no longer leads anywhere. The error names the vehicle file, the line of
+ * glider.foil_polar_file in it, and where the scene named the vehicle file. */
+static void test_copied_vehicle_polar(void **state)
+{
+    (void)state;
+    FILE *f = fopen("assets/vehicles/paper_2025.yaml", "rb");
+    assert_non_null(f);
+    static char text[65536];
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = '\0';
+    /* The line of the key, counted here from the text itself. */
+    const char *at = strstr(text, "foil_polar_file:");
+    assert_non_null(at);
+    int line = 1;
+    for (const char *p = text; p < at; p++) line += *p == '\n';
+    const char *value = at + strlen("foil_polar_file:");
+    while (*value == ' ') value++;
+    char given[512];
+    snprintf(given, sizeof given, "%.*s", (int)strcspn(value, " \r\n#"), value);
+
+    char vpath[1024];
+    snprintf(vpath, sizeof vpath, "%s", scene_test_write_file("copied_vehicle.yaml", text));
+    gs_error err;
+    const char *got = load_fails("uses_copied_vehicle", OK_SIM "vehicle:\n  file: copied_vehicle.yaml\n", NULL, &err);
+    char want[2400];
+    snprintf(want, sizeof want, "%s:%d: glider.foil_polar_file: cannot open polar file '%s' (resolved to ", vpath,
+             line, given);
+    if (strncmp(got, want, strlen(want))) fail_msg("got  %s\nwant %s...", got, want);
+    /* "../" from scene_tests is the build folder; the missing polars/ folder
+     * there is spelled out without "..". */
+    char build_real[1024];
+    snprintf(build_real, sizeof build_real, "%s", scene_test_dir_real());
+    *strrchr(build_real, '/') = '\0';
+    const char *slash = strrchr(given, '/');
+    snprintf(want, sizeof want, "(resolved to %s/polars%s)", build_real, slash);
+    if (strncmp(given, "../polars/", 10)) fail_msg("the shipped vehicle names its polar as %s", given);
+    if (!strstr(got, want)) fail_msg("got  %s\nlacks %s", got, want);
+    snprintf(want, sizeof want, "No such file or directory ('copied_vehicle.yaml' named by vehicle.file at %s/scene_tests/uses_copied_vehicle.yaml:4)", GS_TEST_BINARY_DIR);
+    if (!strstr(got, want)) fail_msg("got  %s\nlacks %s", got, want);
+}
+
+/* An error inside a named file points into that file (its line) and says
+ * where it was named; for a polar in a vehicle file, both links. */
+static void test_named_file_inside_errors(void **state)
+{
+    (void)state;
+    gs_error err;
+    char want[2400];
+    const char *scene_dir = GS_TEST_BINARY_DIR "/scene_tests";
+
+    scene_test_write_file("bad.3", "1.0 0 3 0.5 0 0.5 0\n2.0 0 3 abc\n");
+    const char *got = load_fails("rao_bad", OK_SIM "sea:\n  rao_file: bad.3\n", NULL, &err);
+    snprintf(want, sizeof want, "%s/bad.3:2: sea.rao_file: expected 7 numbers: PER BETA I Mod Pha Re Im "
+             "('bad.3' named by sea.rao_file at %s/rao_bad.yaml:4)", scene_dir, scene_dir);
+    assert_string_equal(got, want);
+
     scene_test_write("bad_vehicle", "float:\n  mass_kg: 60\n  beam_m: wide\n");
-    assert_int_equal(scene_test_load(&sc, "uses_bad_vehicle", OK_SIM "vehicle: {file: bad_vehicle.yaml}\n", NULL,
-                                     0, &err), -1);
-    assert_non_null(strstr(err.file, "bad_vehicle.yaml"));
-    assert_int_equal(err.line, 3);
-    assert_string_equal(err.key, "float.beam_m");
+    got = load_fails("uses_bad_vehicle", OK_SIM "vehicle: {file: bad_vehicle.yaml}\n", NULL, &err);
+    snprintf(want, sizeof want, "%s/bad_vehicle.yaml:3: float.beam_m: expected a number, got the string 'wide' "
+             "('bad_vehicle.yaml' named by vehicle.file at %s/uses_bad_vehicle.yaml:3)", scene_dir, scene_dir);
+    assert_string_equal(got, want);
+
+    scene_test_write_file("bad_polar.csv", "alpha,cl,cd\n0,0,0.01\n");
+    scene_test_write("polar_vehicle", "glider:\n  foil_count: 6\n  foil_polar_file: bad_polar.csv\n");
+    got = load_fails("uses_polar_vehicle", OK_SIM "vehicle:\n  file: polar_vehicle.yaml\n", NULL, &err);
+    snprintf(want, sizeof want, "%s/bad_polar.csv:1: header must be 'alpha_deg,cl,cd' "
+             "('bad_polar.csv' named by glider.foil_polar_file at %s/polar_vehicle.yaml:3; "
+             "'polar_vehicle.yaml' named by vehicle.file at %s/uses_polar_vehicle.yaml:4)",
+             scene_dir, scene_dir, scene_dir);
+    assert_string_equal(got, want);
 }
 
 static void test_error_format(void **state)
@@ -182,6 +342,9 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_unreadable_files),
+        cmocka_unit_test(test_named_file_missing),
+        cmocka_unit_test(test_copied_vehicle_polar),
+        cmocka_unit_test(test_named_file_inside_errors),
         cmocka_unit_test(test_error_format),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
