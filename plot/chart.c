@@ -7,6 +7,7 @@
 #include <math.h>
 #include <pango/pangocairo.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ticks.h"
@@ -63,6 +64,8 @@ void gs_chart_add_note(gs_chart *ch, double x, double y, const char *markup)
 
 /* ---- text ---------------------------------------------------------------- */
 
+typedef struct gs_box { double x, y, w, h; } gs_box;
+
 typedef struct chart_ctx {
     const gs_chart *ch;
     cairo_t *cr;
@@ -76,6 +79,7 @@ typedef struct chart_ctx {
     gs_ticks xt, yt;
     double extra_top;                   /* room above the plot area for an outside legend */
     int legend_outside;
+    gs_box notes[GS_CHART_NOTES_MAX];   /* where each note's text goes (notes_place) */
 } chart_ctx;
 
 /* Unhinted metrics at 72 dpi: one pango point is one drawing unit, and the
@@ -200,11 +204,24 @@ static double max_label_width(chart_ctx *c, const gs_ticks *t)
     return wmax;
 }
 
+/* Room between the data and the frame, as a fraction of the data span on
+ * each side (matplotlib's default axes margin). Without it a trace at its
+ * extreme runs along the frame and disappears into it, and a series that
+ * sits at two levels (a rudder at +20 then -50) draws as an empty box. */
+#define CHART_DATA_PAD_FRAC 0.05
+
+static void pad_range(double *lo, double *hi)
+{
+    double pad = CHART_DATA_PAD_FRAC * (*hi - *lo);
+    *lo -= pad;
+    *hi += pad;
+}
+
 /* Equal scaling: widen the shorter data span so one metre has the same
  * length on both axes, centred on the data, with one tick step for both. */
 static void fit_equal(chart_ctx *c, double x0, double x1, double y0, double y1)
 {
-    double padx = 0.04 * fmax(x1 - x0, y1 - y0), pady = padx;
+    double padx = CHART_DATA_PAD_FRAC * fmax(x1 - x0, y1 - y0), pady = padx;
     if (padx <= 0) padx = pady = 1.0;
     x0 -= padx; x1 += padx; y0 -= pady; y1 += pady;
     double k = fmax((x1 - x0) / c->aw, (y1 - y0) / c->ah);    /* data units per pt */
@@ -219,10 +236,15 @@ static void fit_equal(chart_ctx *c, double x0, double x1, double y0, double y1)
     gs_ticks_inside(c->ymin, c->ymax, step, &c->yt);
 }
 
+/* Free axes: the padded data range is rounded out to nice ticks, which are
+ * the limits (or, for a time axis, the data with its own margin). */
 static void fit_free(chart_ctx *c, double x0, double x1, double y0, double y1)
 {
-    gs_ticks_make(x0, x1, clampi((int)(c->aw / (5.0 * c->font_pt)), 3, 10), &c->xt);
-    gs_ticks_make(y0, y1, clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10), &c->yt);
+    double px0 = x0, px1 = x1, py0 = y0, py1 = y1;
+    if (!c->ch->x_tight) pad_range(&px0, &px1);
+    pad_range(&py0, &py1);
+    gs_ticks_make(px0, px1, clampi((int)(c->aw / (5.0 * c->font_pt)), 3, 10), &c->xt);
+    gs_ticks_make(py0, py1, clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10), &c->yt);
     c->ymin = c->yt.first;
     c->ymax = c->yt.last;
     if (c->ch->x_tight && x1 > x0) {
@@ -233,6 +255,86 @@ static void fit_free(chart_ctx *c, double x0, double x1, double y0, double y1)
     } else {
         c->xmin = c->xt.first;
         c->xmax = c->xt.last;
+    }
+}
+
+/* ---- notes ----------------------------------------------------------------- */
+
+static double map_x(const chart_ctx *c, double x);
+static double map_y(const chart_ctx *c, double y);
+
+#define NOTE_SCALE 0.85
+
+static int boxes_meet(gs_box a, gs_box b, double gap)
+{
+    return a.x < b.x + b.w + gap && b.x < a.x + a.w + gap && a.y < b.y + b.h + gap && b.y < a.y + a.h + gap;
+}
+
+/* Distance from a point to the nearest point of a box (0 inside). */
+static double point_box_dist(double px, double py, gs_box b)
+{
+    double dx = px < b.x ? b.x - px : px > b.x + b.w ? px - b.x - b.w : 0;
+    double dy = py < b.y ? b.y - py : py > b.y + b.h ? py - b.y - b.h : 0;
+    return sqrt(dx * dx + dy * dy);
+}
+
+/* Does the box cover a marker that is drawn? Labels must not hide the very
+ * points they name. */
+static int box_hides_marker(const chart_ctx *c, gs_box b)
+{
+    for (int s = 0; s < c->ch->n_series; s++) {
+        const gs_series *se = &c->ch->series[s];
+        if (se->style.marker == GS_MARK_NONE) continue;
+        double r = 0.5 * (se->style.marker_pt > 0 ? se->style.marker_pt : 5.0);
+        for (size_t i = 0; i < se->n; i++) {
+            if (!isfinite(se->x[i]) || !isfinite(se->y[i])) continue;
+            gs_box m = {map_x(c, se->x[i]) - r, map_y(c, se->y[i]) - r, 2 * r, 2 * r};
+            if (boxes_meet(b, m, 0.1 * c->font_pt)) return 1;
+        }
+    }
+    return 0;
+}
+
+/* Places each note's text at the free spot nearest its point, in order:
+ * inside the plot area, clear of the notes placed before it and of every
+ * marker. The first choice is centred just above the point (where a single
+ * note always went); when instants of a looping run fall at nearly the
+ * same place the later ones move aside or stack above, and
+ * draw_notes joins a moved label to its point with a leader line. Only if
+ * no spot is free (a panel too small for its labels) does a label fall back
+ * to the spot above its point. */
+static void notes_place(chart_ctx *c)
+{
+    double f = c->font_pt, gap = 0.25 * f;
+    gs_box area = {c->ax + 0.2 * f, c->ay + 0.2 * f, c->aw - 0.4 * f, c->ah - 0.4 * f};
+    for (int i = 0; i < c->ch->n_notes; i++) {
+        double w, h;
+        text_size(c, c->ch->notes[i].markup, NOTE_SCALE, &w, &h);
+        double px = map_x(c, c->ch->notes[i].x), py = map_y(c, c->ch->notes[i].y);
+        gs_box first = {px - 0.5 * w, py - 0.6 * f - h, w, h}, best = first;
+        double best_cost = INFINITY;
+        /* rows above the point, one level with it, rows below; columns a
+         * quarter label wide either side */
+        for (int row = -6; row <= 6; row++) {
+            double top = row < 0 ? py - 0.6 * f - h - (-row - 1) * (h + gap)
+                       : row == 0 ? py - 0.5 * h
+                       : py + 0.6 * f + (row - 1) * (h + gap);
+            for (int col = -12; col <= 12; col++) {
+                gs_box b = {px - 0.5 * w + col * 0.25 * w, top, w, h};
+                if (b.x < area.x || b.y < area.y || b.x + w > area.x + area.w || b.y + h > area.y + area.h)
+                    continue;
+                /* nearest first; below the point costs a little more, as a
+                 * label under a float would sit on its cable */
+                double cost = point_box_dist(px, py, b) + (row > 0 ? 0.5 * f : 0) + 1e-3 * abs(col);
+                if (cost >= best_cost) continue;
+                int clash = box_hides_marker(c, b);
+                for (int k = 0; k < i && !clash; k++) clash = boxes_meet(b, c->notes[k], gap);
+                if (clash) continue;
+                best_cost = cost;
+                best = b;
+            }
+        }
+        c->notes[i] = best;
     }
 }
 
@@ -265,6 +367,7 @@ static int layout(chart_ctx *c, double width, double height, double extra_top)
         else fit_free(c, x0, x1, y0, y1);
         ylab_w = max_label_width(c, &c->yt);
     }
+    notes_place(c);
     return 0;
 }
 
@@ -401,11 +504,34 @@ static void draw_axes(chart_ctx *c)
         text_draw(c, c->ch->title, 1.15, c->ax + 0.5 * c->aw, c->ay - c->extra_top - 0.75 * f, 0.5, 1, 0, "title");
 }
 
+/* Each note at its placed box; a label moved away from its point gets a
+ * thin leader line so it still names the right marker. */
 static void draw_notes(chart_ctx *c)
 {
+    cairo_t *cr = c->cr;
+    double f = c->font_pt;
     for (int i = 0; i < c->ch->n_notes; i++) {
         const gs_note *n = &c->ch->notes[i];
-        text_draw(c, n->markup, 0.85, map_x(c, n->x), map_y(c, n->y) - 0.6 * c->font_pt, 0.5, 1, 0, "note");
+        gs_box b = c->notes[i];
+        double px = map_x(c, n->x), py = map_y(c, n->y);
+        if (point_box_dist(px, py, b) > 0.7 * f) {
+            double qx = px < b.x ? b.x : px > b.x + b.w ? b.x + b.w : px;
+            double qy = py < b.y ? b.y : py > b.y + b.h ? b.y + b.h : py;
+            double dx = qx - px, dy = qy - py, d = sqrt(dx * dx + dy * dy);
+            double r = 0.45 * f;        /* start outside the marker */
+            cairo_new_path(cr);
+            cairo_move_to(cr, px + dx / d * r, py + dy / d * r);
+            cairo_line_to(cr, qx - dx / d * 0.15 * f, qy - dy / d * 0.15 * f);
+            cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+            cairo_set_line_width(cr, 0.4);
+            cairo_set_dash(cr, NULL, 0, 0);
+            cairo_stroke(cr);
+        }
+        /* a light backing keeps the label legible where a track crosses it */
+        cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+        cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
+        cairo_fill(cr);
+        text_draw(c, n->markup, NOTE_SCALE, b.x, b.y, 0, 0, 0, "note");
     }
 }
 
@@ -474,11 +600,9 @@ static long points_in_box(chart_ctx *c, double bx, double by, double bw, double 
             pen = 1;
         }
     }
-    for (int i = 0; i < c->ch->n_notes; i++) {
-        double px = map_x(c, c->ch->notes[i].x), py = map_y(c, c->ch->notes[i].y);
-        if (px >= bx - 2 * c->font_pt && px <= bx + bw + 2 * c->font_pt && py >= by && py <= by + bh + 2 * c->font_pt)
-            count += 1000;
-    }
+    gs_box legend = {bx, by, bw, bh};
+    for (int i = 0; i < c->ch->n_notes; i++)
+        if (boxes_meet(legend, c->notes[i], 0.3 * c->font_pt)) count += 1000;
     return count;
 }
 

@@ -339,7 +339,7 @@ static int build_vertical(fig_build *b, gs_error *err)
     /* along-track distance: limits at the data (markers kept whole by the
      * margin), not stretched to the next 10 m tick */
     ch->x_tight = 1;
-    ch->x_pad_frac = 0.03;
+    ch->x_pad_frac = 0.05;
     double f = b->d->font_size_pt > 0 ? b->d->font_size_pt : 9.0;
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
     for (int i = 0; i < b->d->n_runs; i++) {

@@ -233,8 +233,8 @@ static void test_trajectory_axes(void **state)
     assert_true(in.xmin <= 0 && in.xmax >= 40.1);
     assert_true(in.ymin <= -20 && in.ymax >= 20.8);
     /* not absurdly loose either: the wider span fills the plot within the
-     * 4 % padding on each side */
-    assert_true((in.xmax - in.xmin) <= 40.1 * 1.09 || (in.ymax - in.ymin) <= 40.8 * 1.09);
+     * 5 % padding on each side */
+    assert_true((in.xmax - in.xmin) <= 40.1 * 1.11 || (in.ymax - in.ymin) <= 40.8 * 1.11);
 
     /* legend off the data, checked independently: map every sample with the
      * axis transform reported and look for one inside the legend box */
@@ -282,8 +282,11 @@ static void test_heading_unwrapped(void **state)
     gs_plot_info in;
     gs_plot_desc d = {.figure = GS_FIG_HEADING, .runs = runs, .n_runs = 1, .info = &in};
     free(write_and_read(f, "heading.svg", NULL, &d, NULL));
-    assert_true(in.ymax >= 1200.0 - 1e-6);
-    assert_true(in.ymin <= 0.0 && in.ymin > -100.0);
+    /* the ticks cover the data with room to spare (the SF heading wobbles
+     * 3 deg either side of the SG's 0..1200), and at most one step of the
+     * 200-deg grid lies beyond the padded data */
+    assert_true(in.ymax >= 1203.0 + 0.02 * (in.ymax - in.ymin));
+    assert_true(in.ymin <= -3.0 - 0.02 * (in.ymax - in.ymin) && in.ymin >= -250.0);
     assert_float_equal(in.xmin, 0, 0);
     assert_float_equal(in.xmax, 200, 1e-9);
     assert_true(has_text(&in, "legend", "SG"));
@@ -523,6 +526,215 @@ static void test_until_keeps_axes(void **state)
     free(svg);
 }
 
+/* ---- data inside the frame ---------------------------------------------- */
+
+/* Draws a figure into a recording surface (no file) and returns its info. */
+static void draw_info(const gs_plot_desc *in_d, gs_plot_info *info)
+{
+    gs_plot_desc d = *in_d;
+    d.info = info;
+    cairo_surface_t *s = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
+    cairo_t *cr = cairo_create(s);
+    gs_error err = {0};
+    if (gs_plot_draw(cr, 160 * 72 / 25.4, 100 * 72 / 25.4, &d, &err)) {
+        char m[1400];
+        gs_error_format(&err, m, sizeof m);
+        fail_msg("gs_plot_draw: %s", m);
+    }
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+}
+
+/* Where data lands in drawing units, by the axis transform the draw reported. */
+static double frame_px(const gs_plot_info *in, double x)
+{
+    return in->area_x + (x - in->xmin) / (in->xmax - in->xmin) * in->area_w;
+}
+
+static double frame_py(const gs_plot_info *in, double y)
+{
+    double t = (y - in->ymin) / (in->ymax - in->ymin);
+    return in->y_down ? in->area_y + t * in->area_h : in->area_y + (1 - t) * in->area_h;
+}
+
+/* Fails unless every finite point lies at least frac of the plot area's
+ * height (and, with check_x, width) inside the frame. */
+static void assert_inside_frame(const gs_plot_info *in, const double *x, const double *y, size_t n, int check_x,
+                                double frac, const char *what)
+{
+    double my = frac * in->area_h, mx = frac * in->area_w;
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(x[i]) || !isfinite(y[i])) continue;
+        double py = frame_py(in, y[i]), px = frame_px(in, x[i]);
+        if (py < in->area_y + my || py > in->area_y + in->area_h - my)
+            fail_msg("%s: point %zu (y = %g) is %.2f pt from the frame on an axis %g..%g (%.1f pt high)", what, i,
+                     y[i], fmin(py - in->area_y, in->area_y + in->area_h - py), in->ymin, in->ymax, in->area_h);
+        if (check_x && (px < in->area_x + mx || px > in->area_x + in->area_w - mx))
+            fail_msg("%s: point %zu (x = %g) is %.2f pt from the frame on an axis %g..%g", what, i, x[i],
+                     fmin(px - in->area_x, in->area_x + in->area_w - px), in->xmin, in->xmax);
+    }
+}
+
+/* The axes pad the data before choosing ticks (5 % of the data span each
+ * side, then out to the next tick), so no sample runs along the frame.
+ * Rounding out to a coarse tick can make the axis up to about 1.6 times
+ * the padded span, so the margin is smaller than 5 % of the axis: a
+ * brute-force search over ranges and tick counts (3..10 steps) puts the
+ * worst case at 3.04 %, so 3 % is the bound asserted. The
+ * ranges: the turning runs' piecewise-constant rudder (+20 deg for 100 s,
+ * then -50 deg; it used to draw as a bare box), a yaw rate of -59.9..63
+ * and a heading-control rudder peaking at 39.8 (both used to touch the
+ * -60 and 40 frame lines), a range near the worst case, tiny and offset
+ * ranges, and a constant. */
+static void test_data_inside_frame(void **state)
+{
+    fx *f = *state;
+    static const struct { double lo, hi; int steps; } RANGES[] = {
+        {20, -50, 1}, {-59.9, 63, 0}, {-19.5, 39.8, 0}, {0, 100, 0}, {45.2277, 49.779, 0},
+        {-0.001, 0.002, 0}, {1000, 1000.5, 0}, {20, 20, 0}, {0, 6337, 0}, {-2.5, 2.5, 1},
+    };
+    gs_run_data run = f->b;     /* shallow: only the rudder column is replaced */
+    double *y = malloc(run.n * sizeof *y);
+    const double *t = run.col[GS_COL_T];
+    for (size_t k = 0; k < sizeof RANGES / sizeof RANGES[0]; k++) {
+        for (size_t i = 0; i < run.n; i++) {
+            double s = t[i] / t[run.n - 1];
+            y[i] = RANGES[k].steps ? (t[i] < 100 ? RANGES[k].lo : RANGES[k].hi)
+                                   : RANGES[k].lo + (RANGES[k].hi - RANGES[k].lo) * 0.5 * (1 - cos(7 * s * 3.14159265358979));
+        }
+        run.col[GS_COL_RUDDER] = y;
+        const gs_run_data *runs[1] = {&run};
+        gs_plot_info in;
+        gs_plot_desc d = {.figure = GS_FIG_RUDDER, .runs = runs, .n_runs = 1};
+        draw_info(&d, &in);
+        char what[64];
+        snprintf(what, sizeof what, "rudder %g..%g", RANGES[k].lo, RANGES[k].hi);
+        assert_inside_frame(&in, t, y, run.n, 0, 0.03, what);
+        /* the ticks still cover the data and are the limits */
+        assert_true(in.ymin <= fmin(RANGES[k].lo, RANGES[k].hi) && in.ymax >= fmax(RANGES[k].lo, RANGES[k].hi));
+    }
+    free(y);
+
+    /* the plane figures pad both axes (trajectory with equal scales) */
+    const gs_run_data *runs[2] = {&f->a, &f->b};
+    for (int fig = 0; fig < 2; fig++) {
+        gs_plot_info in;
+        gs_plot_desc d = {.figure = fig ? GS_FIG_VERTICAL : GS_FIG_TRAJECTORY, .runs = runs, .n_runs = 2};
+        draw_info(&d, &in);
+        for (int r = 0; r < 2; r++) {
+            const gs_run_data *rd = runs[r];
+            if (fig) {
+                assert_inside_frame(&in, rd->col[GS_COL_SG_NORTH], rd->col[GS_COL_SG_DOWN], rd->n, 1, 0.03, "vertical SG");
+                assert_inside_frame(&in, rd->col[GS_COL_SF_NORTH], rd->col[GS_COL_SF_DOWN], rd->n, 1, 0.03, "vertical SF");
+            } else {
+                assert_inside_frame(&in, rd->col[GS_COL_SG_EAST], rd->col[GS_COL_SG_NORTH], rd->n, 1, 0.03, "trajectory SG");
+                assert_inside_frame(&in, rd->col[GS_COL_SF_EAST], rd->col[GS_COL_SF_NORTH], rd->n, 1, 0.03, "trajectory SF");
+            }
+        }
+    }
+}
+
+/* The rudder of a real turning run: glidesim's own turning_B output when a
+ * built executable is at hand ($GLIDESIM), else skipped. Its +20/-50 deg
+ * steps must lie strictly inside the frame. */
+static void test_real_turning_rudder(void **state)
+{
+    fx *f = *state;
+    const char *exe = getenv("GLIDESIM");
+    if (!exe || !*exe) { skip(); return; }
+    char cmd[2048], dir[700];
+    snprintf(dir, sizeof dir, "%s/turning_B", f->tmp);
+    snprintf(cmd, sizeof cmd, "'%s' run scenes/paper/turning_B.yaml -o '%s' >/dev/null 2>&1", exe, dir);
+    if (system(cmd) != 0) { skip(); return; }
+    gs_run_data run;
+    gs_error err = {0};
+    assert_int_equal(gs_run_data_load(&run, dir, &err), 0);
+    /* piecewise constant: two levels only, 20 then -50 */
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < run.n; i++) {
+        lo = fmin(lo, run.col[GS_COL_RUDDER][i]);
+        hi = fmax(hi, run.col[GS_COL_RUDDER][i]);
+    }
+    assert_float_equal(lo, -50, 1e-9);
+    assert_float_equal(hi, 20, 1e-9);
+    const gs_run_data *runs[1] = {&run};
+    gs_plot_info in;
+    gs_plot_desc d = {.figure = GS_FIG_RUDDER, .runs = runs, .n_runs = 1};
+    draw_info(&d, &in);
+    assert_inside_frame(&in, run.col[GS_COL_T], run.col[GS_COL_RUDDER], run.n, 0, 0.03, "turning_B rudder");
+    d.figure = GS_FIG_YAW_RATE;
+    draw_info(&d, &in);
+    assert_inside_frame(&in, run.col[GS_COL_T], run.col[GS_COL_SG_R], run.n, 0, 0.03, "turning_B SG yaw rate");
+    assert_inside_frame(&in, run.col[GS_COL_T], run.col[GS_COL_SF_R], run.n, 0, 0.03, "turning_B SF yaw rate");
+    gs_run_data_free(&run);
+}
+
+/* ---- instant labels of the vertical plane --------------------------------- */
+
+static int boxes_intersect(const gs_plot_text *a, const gs_plot_text *b)
+{
+    return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h && b->y < a->y + a->h;
+}
+
+/* Looping runs come back to the same xi: fixture B (a 12 m circle every
+ * 60 s) is at the same north at t = 0 and 150 s and at t = 50 and 100 s;
+ * a 50 s circle is at the same north at all five instants. The five
+ * "t = ..." labels must all be drawn, none overlapping another, none over
+ * an SF marker, all inside the plot area and each near its own marker. */
+static void check_instant_labels(const gs_run_data *run, const char *what)
+{
+    const gs_run_data *runs[1] = {run};
+    gs_plot_info in;
+    gs_plot_desc d = {.figure = GS_FIG_VERTICAL, .runs = runs, .n_runs = 1};
+    draw_info(&d, &in);
+    const gs_plot_text *notes[8];
+    int n = 0;
+    for (int i = 0; i < in.n_texts && n < 8; i++)
+        if (!strcmp(in.texts[i].role, "note")) notes[n++] = &in.texts[i];
+    assert_int_equal(n, 5);
+    double f = 9.0, t0 = run->col[GS_COL_T][0], t1 = run->col[GS_COL_T][run->n - 1];
+    for (int i = 0; i < n; i++) {
+        const gs_plot_text *a = notes[i];
+        for (int j = i + 1; j < n; j++)
+            if (boxes_intersect(a, notes[j])) fail_msg("%s: labels '%s' and '%s' overlap", what, a->text, notes[j]->text);
+        if (a->x < in.area_x || a->y < in.area_y || a->x + a->w > in.area_x + in.area_w ||
+            a->y + a->h > in.area_y + in.area_h)
+            fail_msg("%s: label '%s' leaves the plot area", what, a->text);
+        /* the i-th instant is at t0 + i (t1 - t0) / 4, a sample of the 0.1 s grid */
+        size_t k = (size_t)lround((t1 - t0) * i / 4.0 / 0.1);
+        double mx = frame_px(&in, run->col[GS_COL_SF_NORTH][k]), my = frame_py(&in, run->col[GS_COL_SF_DOWN][k]);
+        char want[32];
+        snprintf(want, sizeof want, "t = %.0f s", run->col[GS_COL_T][k]);
+        assert_string_equal(a->text, want);
+        double dx = mx < a->x ? a->x - mx : mx > a->x + a->w ? mx - a->x - a->w : 0;
+        double dy = my < a->y ? a->y - my : my > a->y + a->h ? my - a->y - a->h : 0;
+        if (hypot(dx, dy) > 6 * f) fail_msg("%s: label '%s' is %.0f pt from its marker", what, a->text, hypot(dx, dy));
+        for (int m = 0; m < 5; m++) {
+            size_t km = (size_t)lround((t1 - t0) * m / 4.0 / 0.1);
+            double qx = frame_px(&in, run->col[GS_COL_SF_NORTH][km]), qy = frame_py(&in, run->col[GS_COL_SF_DOWN][km]);
+            if (qx > a->x && qx < a->x + a->w && qy > a->y && qy < a->y + a->h)
+                fail_msg("%s: label '%s' covers the marker of instant %d", what, a->text, m);
+        }
+    }
+}
+
+static void test_vertical_labels_apart(void **state)
+{
+    fx *f = *state;
+    check_instant_labels(&f->b, "12 m circle, 60 s");
+    char dir[700];
+    snprintf(dir, sizeof dir, "%s/L", f->tmp);
+    fixture_desc dl = {.radius_m = 12, .period_s = 50, .duration_s = 200};
+    assert_true(fixture_write(dir, &dl) > 0);
+    gs_run_data l;
+    gs_error err = {0};
+    assert_int_equal(gs_run_data_load(&l, dir, &err), 0);
+    /* the premise: all five instants within a few cm of one xi */
+    for (int k = 1; k < 5; k++) assert_float_equal(l.col[GS_COL_SF_NORTH][k * 500], l.col[GS_COL_SF_NORTH][0], 1e-6);
+    check_instant_labels(&l, "12 m circle, 50 s");
+    gs_run_data_free(&l);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -537,6 +749,9 @@ int main(void)
         cmocka_unit_test(test_eight_runs_vertical),
         cmocka_unit_test(test_every_figure),
         cmocka_unit_test(test_until_keeps_axes),
+        cmocka_unit_test(test_data_inside_frame),
+        cmocka_unit_test(test_real_turning_rudder),
+        cmocka_unit_test(test_vertical_labels_apart),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
