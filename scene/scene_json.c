@@ -19,6 +19,37 @@ static void write_section(gs_json *j, const gs_keys_desc *d, const char *name)
     gs_json_object_end(j);
 }
 
+/* Only the keys the chosen mode uses get values; the others are null, so a
+ * schedule run does not read as if it had PID gains of 0 and a heading run
+ * shows the gains it used (the calibrated defaults when none were given:
+ * sc->sim is resolved). The rudder limits and sample period are the PID's. */
+static void write_control(gs_json *j, const gs_keys_desc *d, const gs_control_desc *c)
+{
+    static const char *const PID_KEYS[] = {"control.heading_target_deg", "control.kp", "control.ki",
+                                           "control.kd", "control.rudder_max_deg",
+                                           "control.rudder_rate_max_deg_s", "control.sample_period_s"};
+    int pid = c->mode == GS_CONTROL_HEADING_PID;
+    gs_json_key(j, "control");
+    gs_json_object_begin(j);
+    gs_json_key(j, "mode");
+    gs_json_string(j, pid ? "heading_pid" : "schedule");
+    if (pid) {
+        gs_json_key(j, "schedule");
+        gs_json_null(j);
+    } else {
+        gs_keys_write_member(d, j, "control.schedule");
+    }
+    for (size_t i = 0; i < sizeof PID_KEYS / sizeof PID_KEYS[0]; i++) {
+        if (pid) {
+            gs_keys_write_member(d, j, PID_KEYS[i]);
+        } else {
+            gs_json_key(j, strchr(PID_KEYS[i], '.') + 1);
+            gs_json_null(j);
+        }
+    }
+    gs_json_object_end(j);
+}
+
 void gs_scene_write_json(const gs_scene *sc, FILE *f, int indent)
 {
     /* A copy so the render defaults can be shown resolved. */
@@ -49,12 +80,7 @@ void gs_scene_write_json(const gs_scene *sc, FILE *f, int indent)
     gs_vehicle_write_json_members(&vv, &j);
     gs_json_object_end(&j);
 
-    gs_json_key(&j, "control");
-    gs_json_object_begin(&j);
-    gs_json_key(&j, "mode");
-    gs_json_string(&j, sc->sim.control.mode == GS_CONTROL_HEADING_PID ? "heading_pid" : "schedule");
-    gs_keys_write_members(&d, &j, "control");
-    gs_json_object_end(&j);
+    write_control(&j, &d, &sc->sim.control);
 
     write_section(&j, &d, "render");
     gs_json_object_end(&j);

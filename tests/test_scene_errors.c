@@ -298,9 +298,9 @@ static void test_named_file_inside_errors(void **state)
     const char *scene_dir = GS_TEST_BINARY_DIR "/scene_tests";
 
     scene_test_write_file("bad.3", "1.0 0 3 0.5 0 0.5 0\n2.0 0 3 abc\n");
-    const char *got = load_fails("rao_bad", OK_SIM "sea:\n  rao_file: bad.3\n", NULL, &err);
+    const char *got = load_fails("named_rao_bad", OK_SIM "sea:\n  rao_file: bad.3\n", NULL, &err);
     snprintf(want, sizeof want, "%s/bad.3:2: sea.rao_file: expected 7 numbers: PER BETA I Mod Pha Re Im "
-             "('bad.3' named by sea.rao_file at %s/rao_bad.yaml:4)", scene_dir, scene_dir);
+             "('bad.3' named by sea.rao_file at %s/named_rao_bad.yaml:4)", scene_dir, scene_dir);
     assert_string_equal(got, want);
 
     scene_test_write("bad_vehicle", "float:\n  mass_kg: 60\n  beam_m: wide\n");

@@ -1,7 +1,8 @@
 /* test_scene_json: the resolved scene as JSON is valid JSON (checked by
  * Python's parser, not ours), keeps the YAML's key names and file units
  * (degrees come back as the degrees written), shows defaults filled in, and
- * writes NaN/inf as null and strings escaped. */
+ * writes NaN/inf as null and strings escaped; the control block holds only
+ * what the chosen mode uses. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
@@ -15,6 +16,7 @@
 
 #include "../scene/json_write.h"
 #include "../scene/scene.h"
+#include "../sim/control.h"
 #include "scene_test_util.h"
 
 /* Runs a Python check on a JSON file; the script sees the parsed object as d. */
@@ -65,6 +67,72 @@ static void test_scene_json_roundtrip(void **state)
                      0);
 }
 
+/* Loads text and writes its resolved scene to <name>.json; returns the path. */
+static const char *write_scene_json(const char *name, const char *text)
+{
+    static char path[1024];
+    gs_scene sc;
+    gs_error err;
+    if (scene_test_load(&sc, name, text, NULL, 0, &err)) fail_msg("%s:%d: %s: %s", err.file, err.line, err.key, err.message);
+    snprintf(path, sizeof path, "%s/scene_tests/%s.json", GS_TEST_BINARY_DIR, name);
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    gs_scene_write_json(&sc, f, 2);
+    fputc('\n', f);
+    fclose(f);
+    gs_scene_free(&sc);
+    return path;
+}
+
+/* A schedule run has no PID: its keys are null, not 0 (which would read as
+ * settings). A heading run shows the gains the controller used. */
+static void test_control_json_by_mode(void **state)
+{
+    (void)state;
+    static const char *const PID_NULL =
+        "c = d[\"control\"]\n"
+        "for k in (\"heading_target_deg\", \"kp\", \"ki\", \"kd\", \"rudder_max_deg\",\n"
+        "          \"rudder_rate_max_deg_s\", \"sample_period_s\"):\n"
+        "    assert k in c and c[k] is None, (k, c)\n";
+    char check[2048];
+    const char *p = write_scene_json("ctl_schedule", "sim: {duration_s: 10}\ncontrol: {schedule: [[0, 20], [5, -50]]}\n");
+    snprintf(check, sizeof check, "%sassert c[\"mode\"] == \"schedule\"\nassert c[\"schedule\"] == [[0, 20], [5, -50]]\n",
+             PID_NULL);
+    assert_int_equal(python_check(p, check), 0);
+
+    /* Constant rudder is a one-entry schedule; no control at all, an empty one. */
+    p = write_scene_json("ctl_constant", "sim: {duration_s: 10}\ncontrol: {rudder_deg: 7}\n");
+    snprintf(check, sizeof check, "%sassert c[\"schedule\"] == [[0, 7]]\n", PID_NULL);
+    assert_int_equal(python_check(p, check), 0);
+    p = write_scene_json("ctl_none", "sim: {duration_s: 10}\n");
+    snprintf(check, sizeof check, "%sassert c[\"schedule\"] == []\n", PID_NULL);
+    assert_int_equal(python_check(p, check), 0);
+
+    /* No gains given: the calibrated defaults, as the sim resolves them (its
+     * function, not the writer's), and the documented limits 50 deg, 30 deg/s,
+     * sample period = dt. */
+    gs_control_desc want;
+    memset(&want, 0, sizeof want);
+    want.mode = GS_CONTROL_HEADING_PID;
+    want = gs_control_desc_resolve(&want, 0.01);
+    assert_true(want.kp > 0 && want.ki > 0 && want.kd > 0);
+    p = write_scene_json("ctl_heading", "sim: {duration_s: 10}\ncontrol: {heading_target_deg: 20}\n");
+    snprintf(check, sizeof check,
+             "c = d[\"control\"]\nassert c[\"mode\"] == \"heading_pid\" and c[\"schedule\"] is None\n"
+             "assert c[\"heading_target_deg\"] == 20\n"
+             "assert (c[\"kp\"], c[\"ki\"], c[\"kd\"]) == (%.17g, %.17g, %.17g), c\n"
+             "assert c[\"rudder_max_deg\"] == 50 and c[\"rudder_rate_max_deg_s\"] == 30\n"
+             "assert c[\"sample_period_s\"] == 0.01\n",
+             want.kp, want.ki, want.kd);
+    assert_int_equal(python_check(p, check), 0);
+
+    /* Giving one gain uses 0 for the others (docs/scenes.md). */
+    p = write_scene_json("ctl_heading_kp", "sim: {duration_s: 10}\ncontrol: {heading_target_deg: -30, kp: 2.5}\n");
+    assert_int_equal(python_check(p, "c = d[\"control\"]\nassert c[\"heading_target_deg\"] == -30\n"
+                                     "assert (c[\"kp\"], c[\"ki\"], c[\"kd\"]) == (2.5, 0, 0), c\n"),
+                     0);
+}
+
 static void test_writer_nonfinite_and_escapes(void **state)
 {
     (void)state;
@@ -104,6 +172,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scene_json_roundtrip),
+        cmocka_unit_test(test_control_json_by_mode),
         cmocka_unit_test(test_writer_nonfinite_and_escapes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -289,6 +289,37 @@ static void test_rao_file(void **state)
     assert_int_equal(err.line, 2);
 }
 
+/* The edges of the render rules are allowed: a whole fps written with a
+ * decimal point, a span that ends exactly at the end of the run, a start
+ * alone (to the end of the run), an end alone (from 0). */
+static void test_render_span_edges(void **state)
+{
+    (void)state;
+    static const struct { const char *text; double fps, start, end; } ok[] = {
+        {"sim: {duration_s: 10}\nrender: {fps: 25.0, start_s: 2.5, end_s: 10}\n", 25, 2.5, 10},
+        {"sim: {duration_s: 10}\nrender: {start_s: 9.5}\n", 0, 9.5, 0},
+        {"sim: {duration_s: 10}\nrender: {end_s: 0.5, fps: 2}\n", 2, 0, 0.5},
+    };
+    for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
+        gs_scene sc;
+        gs_error err;
+        if (scene_test_load(&sc, "render_span_ok", ok[i].text, NULL, 0, &err))
+            fail_msg("case %zu: %s:%d: %s: %s", i, err.file, err.line, err.key, err.message);
+        assert_true(sc.render.fps == ok[i].fps);
+        assert_true(sc.render.start_s == ok[i].start);
+        assert_true(sc.render.end_s == ok[i].end);
+        gs_scene_free(&sc);
+    }
+    /* A --set that lengthens the run makes room for a later end. */
+    const char *sets[] = {"sim.duration_s=20"};
+    gs_scene sc;
+    gs_error err;
+    if (scene_test_load(&sc, "render_span_set", "sim: {duration_s: 10}\nrender: {end_s: 15}\n", sets, 1, &err))
+        fail_msg("%s:%d: %s: %s", err.file, err.line, err.key, err.message);
+    assert_true(sc.render.end_s == 15);
+    gs_scene_free(&sc);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -299,6 +330,7 @@ int main(void)
         cmocka_unit_test(test_shipped_scenes),
         cmocka_unit_test(test_paths_relative_to_scene),
         cmocka_unit_test(test_rao_file),
+        cmocka_unit_test(test_render_span_edges),
         cmocka_unit_test(test_docs_example),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
