@@ -50,6 +50,10 @@ void gs_renderer_free(gs_renderer *r);
 /* Renders the state s (at time s->t_s) on the sea wf into rgba. */
 int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s,
                       uint8_t *rgba, gs_error *err);
+/* The same, told the state of the next frame: its sea is then computed
+ * while this frame is rasterized (the frames are identical either way). */
+int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s,
+                            const gs_sample *next, uint8_t *rgba, gs_error *err);
 /* The camera as placed for the last frame (for projecting points). */
 const gs_camera *gs_renderer_camera(const gs_renderer *r);
 /* Forget camera smoothing and the trail (start of a new sequence). */

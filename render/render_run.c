@@ -166,10 +166,14 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     int rc = stepper_start(&st, sim, rec, err);
     const gs_wave_field *wf = gs_sim_get_wave_field(sim);
     int every = d->png_every > 0 ? d->png_every : 1;
+    gs_sample s, next;
+    if (rc == 0 && nframes > 0)
+        rc = stepper_sample_at(&st, t0, &s, err);
     for (long k = 0; rc == 0 && k < nframes; k++) {
-        gs_sample s;
-        double t = t0 + (double)k / fps;
-        if ((rc = stepper_sample_at(&st, t, &s, err)) != 0 || (rc = gs_renderer_frame(r, wf, &s, rgba, err)) != 0)
+        int more = k + 1 < nframes;
+        if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, err)) != 0)
+            break;
+        if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, rgba, err)) != 0)
             break;
         char png[1100] = "";
         if (d->png_dir && k % every == 0) {
@@ -180,6 +184,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
         res->frames = k + 1;
         if (d->progress)
             d->progress(d->progress_user, k + 1, nframes);
+        s = next;
     }
     if (rc == 0)
         rc = stepper_finish(&st, err);

@@ -3,6 +3,7 @@
  * HUD and any overlay. */
 #include <cglm/cglm.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +19,12 @@ struct gs_renderer {
     gs_render_desc desc;
     gs_gl_context *ctx;
     gs_sea_mesh sea;
+    /* the next frame's sea, computed while llvmpipe rasterizes this one */
+    gs_sea_mesh sea_next;
+    pthread_t pre_tid;
+    int pre_running, pre_failed;
+    const gs_wave_field *pre_wf;
+    double pre_t_s, pre_north_m, pre_east_m;
     gs_scene_gl gl;
     gs_camera cam;
     gs_hud *hud;
@@ -89,7 +96,8 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
     double sun_az = (desc->sun_azimuth_deg != 0 ? desc->sun_azimuth_deg : 140.0) * GS_DEG;
     r->readback = malloc((size_t)desc->width * (size_t)desc->height * 4);
     r->trail_gl = malloc(sizeof(float) * 3 * GS_TRAIL_MAX);
-    if (!r->readback || !r->trail_gl || gs_sea_mesh_make(&r->sea, &desc->sea) != 0) {
+    if (!r->readback || !r->trail_gl || gs_sea_mesh_make(&r->sea, &desc->sea) != 0 ||
+        gs_sea_mesh_make(&r->sea_next, &desc->sea) != 0) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
         goto fail;
     }
@@ -118,6 +126,8 @@ void gs_renderer_free(gs_renderer *r)
 {
     if (!r)
         return;
+    if (r->pre_running)
+        pthread_join(r->pre_tid, NULL);
     if (r->ctx) {
         gs_gl_context_make_current(r->ctx);
         gs_scene_gl_free(&r->gl);
@@ -128,6 +138,7 @@ void gs_renderer_free(gs_renderer *r)
     }
     gs_hud_free(r->hud);
     gs_sea_mesh_free(&r->sea);
+    gs_sea_mesh_free(&r->sea_next);
     free(r->readback);
     free(r->trail_gl);
     free(r);
@@ -313,14 +324,56 @@ static int update_trail(gs_renderer *r, const gs_sample *s)
     return r->trail_n;
 }
 
+static void *prefetch_main(void *arg)
+{
+    gs_renderer *r = arg;
+    r->pre_failed = gs_sea_mesh_update(&r->sea_next, r->pre_wf, r->pre_north_m, r->pre_east_m,
+                                       r->pre_t_s) != 0;
+    return NULL;
+}
+
+/* This frame's sea: the prefetched one if it was computed for exactly this
+ * state (same function, same inputs, so the same bits), else computed now. */
+static int sea_for_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s)
+{
+    if (r->pre_running) {
+        pthread_join(r->pre_tid, NULL);
+        r->pre_running = 0;
+        if (!r->pre_failed && r->pre_wf == wf && r->pre_t_s == s->t_s &&
+            r->pre_north_m == s->sf.north_m && r->pre_east_m == s->sf.east_m) {
+            gs_sea_mesh tmp = r->sea;
+            r->sea = r->sea_next;
+            r->sea_next = tmp;
+            return 0;
+        }
+    }
+    return gs_sea_mesh_update(&r->sea, wf, s->sf.north_m, s->sf.east_m, s->t_s);
+}
+
+static void start_prefetch(gs_renderer *r, const gs_wave_field *wf, const gs_sample *next)
+{
+    r->pre_wf = wf;
+    r->pre_t_s = next->t_s;
+    r->pre_north_m = next->sf.north_m;
+    r->pre_east_m = next->sf.east_m;
+    r->pre_failed = 0;
+    r->pre_running = pthread_create(&r->pre_tid, NULL, prefetch_main, r) == 0;
+}
+
 int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, uint8_t *rgba,
                       gs_error *err)
+{
+    return gs_renderer_frame_ahead(r, wf, s, NULL, rgba, err);
+}
+
+int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s,
+                            const gs_sample *next, uint8_t *rgba, gs_error *err)
 {
     int w = r->desc.width, h = r->desc.height;
     if (gs_gl_context_make_current(r->ctx) != 0)
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cannot make the GL context current");
     gs_camera_update(&r->cam, s);
-    if (gs_sea_mesh_update(&r->sea, wf, s->sf.north_m, s->sf.east_m, s->t_s) != 0)
+    if (sea_for_frame(r, wf, s) != 0)
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (sea mesh)");
     gs_scene_gl_upload_sea(&r->gl, &r->sea, r->cam.eye_gl);
     gs_draw_item items[32];
@@ -339,6 +392,8 @@ int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *
         glClearColor(0.02f, 0.13f, 0.20f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gs_scene_gl_draw(&r->gl, &r->cam, items, n, &tube, trail ? r->trail_gl : NULL, trail);
+    if (next)
+        start_prefetch(r, wf, next);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
