@@ -8,3 +8,5 @@ foreach(lib gs_render gs_plot gs_imgcheck)
     target_link_libraries(glidesim PRIVATE ${lib})
   endif()
 endforeach()
+# build/glidesim, where README, the Makefile and docs expect it
+set_target_properties(glidesim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -23,10 +23,13 @@ void gs_cli_print_help(const gs_cli_desc *d)
 {
     printf("usage: glidesim %s%s [options]\n\n%s\n\noptions:\n", d->command, d->no_scene ? "" : " SCENE",
            d->summary);
-    printf("  -o, --output DIR        output folder (default out/<scene name>; created with parents)\n");
-    printf("  --set KEY.PATH=VALUE    override one scene key; VALUE is YAML, e.g.\n"
-           "                          --set sim.duration_s=20 --set control.schedule='[[0,20],[100,-50]]'\n"
-           "                          (repeatable; applied in order, checked like file values)\n");
+    if (!d->no_output)
+        printf("  -o, --output DIR        %s\n",
+               d->output_help ? d->output_help : "output folder (default out/<scene name>; created with parents)");
+    if (!d->no_set)
+        printf("  --set KEY.PATH=VALUE    override one scene key; VALUE is YAML, e.g.\n"
+               "                          --set sim.duration_s=20 --set control.schedule='[[0,20],[100,-50]]'\n"
+               "                          (repeatable; applied in order, checked like file values)\n");
     printf("  -q, --quiet             no progress output\n");
     for (const gs_cli_option *o = d->options; o && o->name; o++) {
         char left[64];
@@ -100,6 +103,10 @@ static int parse_args(gs_cli *cli, const gs_cli_desc *d, int argc, char **argv)
             return GS_CLI_DONE;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             cli->quiet = 1;
+        } else if (d->no_output && (!strcmp(a, "-o") || is_option(a, "--output"))) {
+            return fail(d, "%s", "-o is not accepted: this command writes no files");
+        } else if (d->no_set && is_option(a, "--set")) {
+            return fail(d, "%s", "--set is not accepted: this command runs the scenes as they are (copy and edit them, then use --scenes DIR)");
         } else if (!strcmp(a, "-o") || is_option(a, "--output")) {
             const char *v = !strcmp(a, "-o") ? (i + 1 < argc ? argv[++i] : NULL) : option_value(argc, argv, &i, "--output");
             if (!v || !v[0]) return fail(d, "%s needs a folder", a);

@@ -24,6 +24,9 @@ typedef struct gs_cli_desc {
     const char *details;       /* paragraph after the options, or NULL */
     const gs_cli_option *options;  /* extra options, NULL or ended by {NULL} */
     int no_scene;              /* 1: the command takes no SCENE argument */
+    int no_output;             /* 1: no -o (the command writes no files) */
+    int no_set;                /* 1: no --set (the command runs scenes as they are) */
+    const char *output_help;   /* -o help text; NULL -> "output folder (default out/<scene name>...)" */
 } gs_cli_desc;
 
 typedef struct gs_cli {

@@ -87,7 +87,7 @@ static const report_fig FIGS[] = {
      "Large initial deflection, then small corrections; more rudder activity at Hs 1.25 m.", 0},
     {"heading_error", GS_FIG_HEADING_ERROR, HEAD4, GS_PLOT_BODY_BOTH, 0,
      "Heading error of SF and SG under heading control, with the MAE of Table 7.",
-     "The MAE in the legend is summary.json's (seed 1); Table 7 below averages over seeds.", 0},
+     "The MAE in the legend is summary.json's (seed 1); Table 7 averages over seeds.", 0},
     {"tension_longitudinal", GS_FIG_TENSION, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 0,
      "Umbilical tension during the longitudinal run.",
      "The paper states the umbilical \"remains in tension throughout\"; zero means slack.", 0},
@@ -372,8 +372,8 @@ static int write_page(const report *r, gs_error *err)
     html_figures(f, 0, 0, "More figures");
     html_runs(f, r);
     fprintf(f, "<p class=\"note\">Conditions (paper Table 5): A Hs 0.5 m, &omega;<sub>p</sub> 1 rad/s, no current; "
-               "B Hs 1.25 m, &omega;<sub>p</sub> 0.84 rad/s; C as B with a 0.1 m/s current along the waves; "
-               "D as B with a 0.1 m/s current at 90&deg;. Trajectories: &eta; (east) across, &xi; (north) up, "
+               "B Hs 1.25 m, &omega;<sub>p</sub> 0.84 rad/s; C as B with a 0.1 m/s current toward 0&deg; (north, against the waves, which travel toward 180&deg;); "
+               "D as B with a 0.1 m/s current toward 90&deg; (east). Trajectories: &eta; (east) across, &xi; (north) up, "
                "equal scales (see docs/plots.md).</p>\n</body>\n</html>\n");
     if (ferror(f)) {
         gs_atomic_abort(&af);
@@ -446,6 +446,8 @@ int gs_cmd_report(int argc, char **argv)
                    "--set is refused: figures and tables must come from the same scenes.",
         .options = opts,
         .no_scene = 1,
+        .no_set = 1,
+        .output_help = "output folder (default out/report; created with parents)",
     };
     gs_cli cli;
     int rc = gs_cli_parse(&cli, &desc, argc, argv);

@@ -2,11 +2,20 @@
  * seeds and prints our figures beside the paper's as Markdown. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "progress.h"
 #include "validation.h"
+
+/* scenes/paper here, else the source tree's (so it runs from any folder). */
+static const char *default_scene_dir(void)
+{
+    struct stat st;
+    if (stat("scenes/paper", &st) == 0 && S_ISDIR(st.st_mode)) return "scenes/paper";
+    return GLIDESIM_SOURCE_DIR "/scenes/paper";
+}
 
 static void on_progress(void *user, int done, int total, const char *what)
 {
@@ -20,7 +29,7 @@ int gs_cmd_validate(int argc, char **argv)
     const char *seeds_s = NULL, *scenes = NULL;
     const gs_cli_option opts[] = {
         {"--seeds", "N", "seeds per scene (default 8); tables give mean ± spread over them", &seeds_s, NULL},
-        {"--scenes", "DIR", "folder with the paper scenes (default scenes/paper)", &scenes, NULL},
+        {"--scenes", "DIR", "folder with the paper scenes (default scenes/paper, else the source tree's)", &scenes, NULL},
         {NULL, NULL, NULL, NULL, NULL},
     };
     const gs_cli_desc desc = {
@@ -30,6 +39,8 @@ int gs_cmd_validate(int argc, char **argv)
                    "Markdown tables (Table 6, Table 7, derived checks) on stdout; progress on stderr.",
         .options = opts,
         .no_scene = 1,
+        .no_output = 1,
+        .no_set = 1,
     };
     gs_cli cli;
     int rc = gs_cli_parse(&cli, &desc, argc, argv);
@@ -46,7 +57,7 @@ int gs_cmd_validate(int argc, char **argv)
     gs_progress pr = gs_progress_make(&pd);
     static gs_validation v;
     gs_error err = {0};
-    rc = gs_validation_run(&v, scenes ? scenes : "scenes/paper", (int)seeds, on_progress, &pr, &err);
+    rc = gs_validation_run(&v, scenes ? scenes : default_scene_dir(), (int)seeds, on_progress, &pr, &err);
     gs_progress_finish(&pr, rc == 0);
     gs_cli_free(&cli);
     if (rc) {
