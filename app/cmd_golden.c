@@ -649,7 +649,7 @@ static int case_check(const char *name, const golden_opts *o)
     snprintf(path, sizeof path, "%s/%s/baseline.json", o->dir, name);
     if (baseline_load(path, &b, &err)) {
         print_err(&err);
-        fprintf(stderr, "glidesim golden: make it with: glidesim golden --update %s\n", name);
+        fprintf(stderr, "glidesim golden: make it with: glidesim golden --update --dir %s %s\n", o->dir, name);
         return 2;
     }
     snprintf(scene, sizeof scene, "%s/%s/scene.yaml", o->dir, name);
@@ -681,8 +681,8 @@ static int case_check(const char *name, const golden_opts *o)
     golden_render_free(&gr);
     printf("golden %s: %s\n", name, rc ? "FAIL" : "pass");
     if (rc == 1 && !o->mutation)
-        printf("  if the change is intended, look at the frames, then: glidesim golden --update %s\n"
-               "  and commit %s/%s with the change that explains it\n", name, o->dir, name);
+        printf("  if the change is intended, look at the frames, then: glidesim golden --update --dir %s %s\n"
+               "  and commit %s/%s with the change that explains it\n", o->dir, name, o->dir, name);
     return rc;
 }
 
