@@ -118,7 +118,7 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
     if (gs_make_dirs(dir, &err)) {
         gs_cli_print_error(&err);
         gs_sim_free(sim);
-        return 1;
+        return 2;   /* an output path that cannot be made is bad input, as for render */
     }
     char label[200];
     snprintf(label, sizeof label, "run %s", sc->name);

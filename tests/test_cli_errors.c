@@ -103,6 +103,19 @@ static void test_divergence_writes_nothing(void **state)
     free(partial);
 }
 
+/* An output folder that cannot be made is bad input (exit 2), found before
+ * the run, with the folder named. */
+static void test_unwritable_output_is_bad_input(void **state)
+{
+    (void)state;
+    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "-o", "/proc/glidesim_no_such/out",
+                          "--set", "sim.duration_s=1", "--quiet", NULL};
+    cli_result r = cli_run(NULL, args);
+    assert_int_equal(r.status, 2);
+    assert_non_null(strstr(r.err, "/proc/glidesim_no_such"));
+    cli_result_free(&r);
+}
+
 static void test_version_and_help(void **state)
 {
     (void)state;
@@ -139,6 +152,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_scene_creates_nothing),
         cmocka_unit_test(test_divergence_writes_nothing),
+        cmocka_unit_test(test_unwritable_output_is_bad_input),
         cmocka_unit_test(test_version_and_help),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
