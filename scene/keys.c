@@ -197,9 +197,11 @@ static int parse_schedule(const gs_ynode *n, const char *key, gs_control_desc *c
         const gs_ynode *e = n->items[i];
         char ekey[160];
         snprintf(ekey, sizeof ekey, "%.120s[%d]", key, i);
-        if (e->kind != GS_YNODE_SEQ || e->n != 2)
-            return gs_key_error(err, e, ekey, "expected a pair [t_s, rudder_deg], got %s",
-                                e->kind == GS_YNODE_SEQ ? "a list of another length" : kind_name(e, kb, sizeof kb));
+        if (e->kind == GS_YNODE_SEQ && e->n != 2)
+            return gs_key_error(err, e, ekey, "expected a pair [t_s, rudder_deg], got a sequence of %d item%s",
+                                e->n, e->n == 1 ? "" : "s");
+        if (e->kind != GS_YNODE_SEQ)
+            return gs_key_error(err, e, ekey, "expected a pair [t_s, rudder_deg], got %s", kind_name(e, kb, sizeof kb));
         double t = 0, deg = 0;
         if (gs_key_number(e->items[0], ekey, &t, err) || gs_key_number(e->items[1], ekey, &deg, err))
             return -1;

@@ -95,7 +95,7 @@ static const bad_case CASES[] = {
     {"schedule_order", "sim: {duration_s: 10}\ncontrol:\n  schedule:\n    - [0, 20]\n    - [0, -50]\n", NULL, 5,
      "control.schedule[1]", "times must increase"},
     {"schedule_pair", "sim: {duration_s: 10}\ncontrol:\n  schedule: [[0, 20, 3]]\n", NULL, 3,
-     "control.schedule[0]", "expected a pair"},
+     "control.schedule[0]", "expected a pair [t_s, rudder_deg], got a sequence of 3 items"},
     {"vehicle_negative_mass", OK_SIM "vehicle:\n  float:\n    mass_kg: -60\n", NULL, 5, "vehicle.float.mass_kg",
      "must be in (0"},
     /* non-finite numbers, YAML and C spellings */
