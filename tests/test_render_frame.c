@@ -295,6 +295,37 @@ static void test_cable_coloured_by_tension(void **state)
     free(lo);
 }
 
+/* Prefetching the next frame's sea (gs_renderer_frame_ahead) changes no
+ * pixel; a prefetch for a state that is then not rendered is discarded. */
+static void test_frame_ahead_identical(void **state)
+{
+    fixture *f = *state;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_sim *sim = gs_sim_make(&f->desc, &err);
+    gs_sample s[4];
+    for (int k = 0; k < 4; k++) {
+        for (int i = 0; i < 10; i++) assert_int_equal(gs_sim_step(sim, &err), 0);
+        gs_sim_sample(sim, &s[k]);
+    }
+    const gs_wave_field *wf = gs_sim_get_wave_field(sim);
+    gs_renderer *a = make_renderer(GS_CAMERA_SIDE, GS_GL_BACKEND_OSMESA);
+    gs_renderer *b = make_renderer(GS_CAMERA_SIDE, GS_GL_BACKEND_OSMESA);
+    uint8_t *pa = malloc((size_t)W * H * 4), *pb = malloc((size_t)W * H * 4);
+    /* b is told a wrong "next" for frame 1 (state 3 instead of 2) */
+    const gs_sample *next[3] = {&s[1], &s[3], &s[3]};
+    for (int k = 0; k < 3; k++) {
+        assert_int_equal(gs_renderer_frame(a, wf, &s[k], pa, &err), 0);
+        assert_int_equal(gs_renderer_frame_ahead(b, wf, &s[k], next[k], pb, &err), 0);
+        assert_memory_equal(pa, pb, (size_t)W * H * 4);
+    }
+    gs_renderer_free(a);
+    gs_renderer_free(b);   /* with a prefetch still running */
+    free(pa);
+    free(pb);
+    gs_sim_free(sim);
+}
+
 /* The single-frame entry point (simulate to t, render) gives the frame the
  * renderer gives for the state at t. */
 static void test_scene_frame_matches(void **state)
@@ -326,7 +357,7 @@ int main(void)
         cmocka_unit_test(test_two_renderers_identical), cmocka_unit_test(test_osmesa_equals_egl),
         cmocka_unit_test(test_bad_sizes),             cmocka_unit_test(test_broken_shader_reports_log),
         cmocka_unit_test(test_hud_draws_text),        cmocka_unit_test(test_cable_coloured_by_tension),
-        cmocka_unit_test(test_scene_frame_matches),
+        cmocka_unit_test(test_scene_frame_matches),   cmocka_unit_test(test_frame_ahead_identical),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
