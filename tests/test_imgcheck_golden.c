@@ -210,7 +210,7 @@ static void baselines_change_only_with_update(void **state)
     remove(OUT "/dir/follow_calm/baseline.json");
     copy_file("tests/golden/follow_calm/scene.yaml", OUT "/dir/follow_calm/scene.yaml");
     assert_int_equal(golden(NULL, "--dir " OUT "/dir"), 2);
-    assert_non_null(strstr(output, "glidesim golden --update follow_calm"));
+    assert_non_null(strstr(output, "glidesim golden --update --dir " OUT "/dir follow_calm"));
     assert_int_equal(golden(NULL, "--dir " OUT "/dir --update"), 0);
     assert_int_equal(golden(NULL, "--dir " OUT "/dir --out " OUT "/dir-out"), 0);
     assert_true(file_text(OUT "/dir/follow_calm/baseline.json", made, sizeof made) > 0);
