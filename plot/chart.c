@@ -80,6 +80,8 @@ typedef struct chart_ctx {
     double extra_top;                   /* room above the plot area for an outside legend */
     int legend_outside;
     gs_box notes[GS_CHART_NOTES_MAX];   /* where each note's text goes (notes_place) */
+    int notes_numbered;                 /* notes drawn as numbers, keyed in the legend */
+    int notes_decided;                  /* the first layout chose labels or numbers */
 } chart_ctx;
 
 /* Unhinted metrics at 72 dpi: one pango point is one drawing unit, and the
@@ -251,7 +253,10 @@ static void fit_free(chart_ctx *c, double x0, double x1, double y0, double y1)
         double pad = c->ch->x_pad_frac * (x1 - x0);
         c->xmin = x0 - pad;
         c->xmax = x1 + pad;
-        gs_ticks_inside(c->xmin, c->xmax, c->xt.step, &c->xt);
+        /* the step for the limits as they are: the covering ticks' step can
+         * be coarse enough to leave a narrow panel with a single tick */
+        double step = gs_ticks_nice_step((c->xmax - c->xmin) / clampi((int)(c->aw / (5.0 * c->font_pt)), 3, 10));
+        gs_ticks_inside(c->xmin, c->xmax, step, &c->xt);
     } else {
         c->xmin = c->xt.first;
         c->xmax = c->xt.last;
@@ -278,64 +283,203 @@ static double point_box_dist(double px, double py, gs_box b)
     return sqrt(dx * dx + dy * dy);
 }
 
-/* Does the box cover a marker that is drawn? Labels must not hide the very
- * points they name. */
-static int box_hides_marker(const chart_ctx *c, gs_box b)
+static int segment_hits_box(double px, double py, double qx, double qy, double bx, double by, double bw, double bh);
+
+/* A label's point and size, and the boxes of every drawn marker: what the
+ * placement searches over, measured once. */
+typedef struct note_scene {
+    int n;
+    double px[GS_CHART_NOTES_MAX], py[GS_CHART_NOTES_MAX], w[GS_CHART_NOTES_MAX], h[GS_CHART_NOTES_MAX];
+    gs_box *markers;
+    size_t n_markers;
+    gs_box area;
+} note_scene;
+
+/* Where a leader from point (px, py) to box b meets the box. */
+static void leader_end(double px, double py, gs_box b, double *qx, double *qy)
 {
-    for (int s = 0; s < c->ch->n_series; s++) {
+    *qx = px < b.x ? b.x : px > b.x + b.w ? b.x + b.w : px;
+    *qy = py < b.y ? b.y : py > b.y + b.h ? b.y + b.h : py;
+}
+
+/* A label farther than this from its point gets a leader line. */
+static double leader_min(const chart_ctx *c) { return 0.65 * c->font_pt; }
+
+/* The free spot nearest note i's point given the labels already placed
+ * (placed[k] for done[k]); returns its cost (INFINITY: none free). Rows
+ * above the point, one level with it and below; columns a quarter label
+ * wide either side. */
+static double note_spot(const chart_ctx *c, const note_scene *sc, int i, const gs_box *placed, const int *done,
+                        gs_box *out, int *unclear)
+{
+    double f = c->font_pt, gap = 0.25 * f, w = sc->w[i], h = sc->h[i], px = sc->px[i], py = sc->py[i];
+    double best_cost = INFINITY;
+    for (int row = -6; row <= 6; row++) {
+        double top = row < 0 ? py - 0.6 * f - h - (-row - 1) * (h + gap)
+                   : row == 0 ? py - 0.5 * h
+                   : py + 0.6 * f + (row - 1) * (h + gap);
+        for (int col = -12; col <= 12; col++) {
+            gs_box b = {px - 0.5 * w + col * 0.25 * w, top, w, h};
+            const gs_box *a = &sc->area;
+            if (b.x < a->x || b.y < a->y || b.x + w > a->x + a->w || b.y + h > a->y + a->h) continue;
+            /* nearest first; below the point costs a little more, as a
+             * label under a float would sit on its cable */
+            double own = point_box_dist(px, py, b);
+            double base = own + (row > 0 ? 0.5 * f : 0) + 1e-3 * abs(col), cost = base;
+            /* a label nearer another note's point than its own reads as
+             * that point's label; a leader through another label is a tangle */
+            for (int k = 0; k < sc->n; k++)
+                if (k != i && point_box_dist(sc->px[k], sc->py[k], b) < own) { cost += 6.0 * f; break; }
+            double qx, qy;
+            leader_end(px, py, b, &qx, &qy);
+            /* a leader across another marker points at the wrong one */
+            if (own > leader_min(c))
+                for (int k = 0; k < sc->n; k++) {
+                    double r = 0.4 * f;
+                    if (k != i && segment_hits_box(px, py, qx, qy, sc->px[k] - r, sc->py[k] - r, 2 * r, 2 * r)) {
+                        cost += 3.0 * f;
+                        break;
+                    }
+                }
+            for (int k = 0; k < sc->n; k++) {
+                if (!done[k]) continue;
+                if (own > leader_min(c) &&
+                    segment_hits_box(px, py, qx, qy, placed[k].x, placed[k].y, placed[k].w, placed[k].h))
+                    cost += 3.0 * f;
+                double kx, ky;
+                leader_end(sc->px[k], sc->py[k], placed[k], &kx, &ky);
+                if (point_box_dist(sc->px[k], sc->py[k], placed[k]) > leader_min(c) &&
+                    segment_hits_box(sc->px[k], sc->py[k], kx, ky, b.x, b.y, b.w, b.h))
+                    cost += 3.0 * f;
+            }
+            if (cost >= best_cost) continue;
+            int clash = 0;
+            for (size_t m = 0; m < sc->n_markers && !clash; m++) clash = boxes_meet(b, sc->markers[m], 0.1 * f);
+            for (int k = 0; k < sc->n && !clash; k++) clash = done[k] && boxes_meet(b, placed[k], gap);
+            if (clash) continue;
+            best_cost = cost;
+            *out = b;
+            *unclear = cost > base;
+        }
+    }
+    return best_cost;
+}
+
+/* Greedy placement in one order; returns the total cost and counts the
+ * labels that could not be placed clearly. */
+static double notes_place_order(const chart_ctx *c, const note_scene *sc, const int *order, gs_box *placed,
+                                int *n_unclear)
+{
+    int done[GS_CHART_NOTES_MAX] = {0};
+    double total = 0, f = c->font_pt;
+    *n_unclear = 0;
+    for (int k = 0; k < sc->n; k++) {
+        int i = order[k], unclear = 0;
+        double cost = note_spot(c, sc, i, placed, done, &placed[i], &unclear);
+        *n_unclear += unclear || !isfinite(cost);
+        if (!isfinite(cost)) {
+            /* nothing free (a panel too small for its labels): above the point */
+            placed[i] = (gs_box){sc->px[i] - 0.5 * sc->w[i], sc->py[i] - 0.6 * f - sc->h[i], sc->w[i], sc->h[i]};
+            cost = 1e6;
+        }
+        done[i] = 1;
+        total += cost;
+    }
+    return total;
+}
+
+/* Next permutation in lexicographic order; 0 after the last. */
+static int next_order(int *a, int n)
+{
+    int i = n - 2;
+    while (i >= 0 && a[i] >= a[i + 1]) i--;
+    if (i < 0) return 0;
+    int j = n - 1;
+    while (a[j] <= a[i]) j--;
+    int t = a[i]; a[i] = a[j]; a[j] = t;
+    for (int l = i + 1, r = n - 1; l < r; l++, r--) { t = a[l]; a[l] = a[r]; a[r] = t; }
+    return 1;
+}
+
+/* A note's text on the plot: its markup, or its number in numbered mode. */
+static void note_text(const chart_ctx *c, int i, char *buf, size_t size)
+{
+    if (c->notes_numbered) snprintf(buf, size, "%d", i + 1);
+    else snprintf(buf, size, "%s", c->ch->notes[i].markup);
+}
+
+/* The best placement of the notes as they are drawn now (labels or
+ * numbers); returns the number of labels not placed clearly. Greedy
+ * placement depends on the order, so with up to five notes every order is
+ * tried (120) and the cheapest kept; ties keep the earliest order, so the
+ * result is deterministic. */
+static int notes_search(chart_ctx *c, note_scene *sc)
+{
+    for (int i = 0; i < sc->n; i++) {
+        char buf[64];
+        note_text(c, i, buf, sizeof buf);
+        text_size(c, buf, NOTE_SCALE, &sc->w[i], &sc->h[i]);
+    }
+    int order[GS_CHART_NOTES_MAX], best_unclear = 0;
+    gs_box trial[GS_CHART_NOTES_MAX];
+    for (int i = 0; i < sc->n; i++) order[i] = i;
+    double best = INFINITY;
+    do {
+        int unclear;
+        double cost = notes_place_order(c, sc, order, trial, &unclear);
+        if (cost < best) {
+            best = cost;
+            best_unclear = unclear;
+            memcpy(c->notes, trial, (size_t)sc->n * sizeof trial[0]);
+        }
+    } while (sc->n <= 5 && next_order(order, sc->n));
+    return best_unclear;
+}
+
+/* Places each note's text near its point: inside the plot area, clear of
+ * the other labels and of every marker, nearer its own point than any
+ * other note's, with no leader line through another label or marker. The
+ * first choice is centred just above the point, where a lone note always
+ * goes. A looping run brings several instants to nearly the same place;
+ * their labels then move aside or stack, and draw_notes joins a moved
+ * label to its point with a leader line. When the points crowd so closely
+ * that some label cannot be placed clearly, the notes become small
+ * numbers keyed in the legend ("1  t = 0 s"). The first layout decides,
+ * so a second one (making room for an outside legend) keeps the legend's
+ * size. */
+static void notes_place(chart_ctx *c)
+{
+    note_scene sc;
+    memset(&sc, 0, sizeof sc);
+    double f = c->font_pt;
+    sc.n = c->ch->n_notes;
+    if (sc.n == 0) return;
+    sc.area = (gs_box){c->ax + 0.2 * f, c->ay + 0.2 * f, c->aw - 0.4 * f, c->ah - 0.4 * f};
+    for (int i = 0; i < sc.n; i++) {
+        sc.px[i] = map_x(c, c->ch->notes[i].x);
+        sc.py[i] = map_y(c, c->ch->notes[i].y);
+    }
+    size_t cap = 0;
+    for (int s = 0; s < c->ch->n_series; s++)
+        if (c->ch->series[s].style.marker != GS_MARK_NONE) cap += c->ch->series[s].n;
+    sc.markers = malloc((cap ? cap : 1) * sizeof *sc.markers);
+    for (int s = 0; s < c->ch->n_series && sc.markers; s++) {
         const gs_series *se = &c->ch->series[s];
         if (se->style.marker == GS_MARK_NONE) continue;
         double r = 0.5 * (se->style.marker_pt > 0 ? se->style.marker_pt : 5.0);
-        for (size_t i = 0; i < se->n; i++) {
-            if (!isfinite(se->x[i]) || !isfinite(se->y[i])) continue;
-            gs_box m = {map_x(c, se->x[i]) - r, map_y(c, se->y[i]) - r, 2 * r, 2 * r};
-            if (boxes_meet(b, m, 0.1 * c->font_pt)) return 1;
+        for (size_t i = 0; i < se->n; i++)
+            if (isfinite(se->x[i]) && isfinite(se->y[i]))
+                sc.markers[sc.n_markers++] = (gs_box){map_x(c, se->x[i]) - r, map_y(c, se->y[i]) - r, 2 * r, 2 * r};
+    }
+    int unclear = notes_search(c, &sc);
+    if (!c->notes_decided) {
+        c->notes_decided = 1;
+        if (unclear > 0) {
+            c->notes_numbered = 1;
+            notes_search(c, &sc);
         }
     }
-    return 0;
-}
-
-/* Places each note's text at the free spot nearest its point, in order:
- * inside the plot area, clear of the notes placed before it and of every
- * marker. The first choice is centred just above the point (where a single
- * note always went); when instants of a looping run fall at nearly the
- * same place the later ones move aside or stack above, and
- * draw_notes joins a moved label to its point with a leader line. Only if
- * no spot is free (a panel too small for its labels) does a label fall back
- * to the spot above its point. */
-static void notes_place(chart_ctx *c)
-{
-    double f = c->font_pt, gap = 0.25 * f;
-    gs_box area = {c->ax + 0.2 * f, c->ay + 0.2 * f, c->aw - 0.4 * f, c->ah - 0.4 * f};
-    for (int i = 0; i < c->ch->n_notes; i++) {
-        double w, h;
-        text_size(c, c->ch->notes[i].markup, NOTE_SCALE, &w, &h);
-        double px = map_x(c, c->ch->notes[i].x), py = map_y(c, c->ch->notes[i].y);
-        gs_box first = {px - 0.5 * w, py - 0.6 * f - h, w, h}, best = first;
-        double best_cost = INFINITY;
-        /* rows above the point, one level with it, rows below; columns a
-         * quarter label wide either side */
-        for (int row = -6; row <= 6; row++) {
-            double top = row < 0 ? py - 0.6 * f - h - (-row - 1) * (h + gap)
-                       : row == 0 ? py - 0.5 * h
-                       : py + 0.6 * f + (row - 1) * (h + gap);
-            for (int col = -12; col <= 12; col++) {
-                gs_box b = {px - 0.5 * w + col * 0.25 * w, top, w, h};
-                if (b.x < area.x || b.y < area.y || b.x + w > area.x + area.w || b.y + h > area.y + area.h)
-                    continue;
-                /* nearest first; below the point costs a little more, as a
-                 * label under a float would sit on its cable */
-                double cost = point_box_dist(px, py, b) + (row > 0 ? 0.5 * f : 0) + 1e-3 * abs(col);
-                if (cost >= best_cost) continue;
-                int clash = box_hides_marker(c, b);
-                for (int k = 0; k < i && !clash; k++) clash = boxes_meet(b, c->notes[k], gap);
-                if (clash) continue;
-                best_cost = cost;
-                best = b;
-            }
-        }
-        c->notes[i] = best;
-    }
+    free(sc.markers);
 }
 
 static int layout(chart_ctx *c, double width, double height, double extra_top)
@@ -514,9 +658,9 @@ static void draw_notes(chart_ctx *c)
         const gs_note *n = &c->ch->notes[i];
         gs_box b = c->notes[i];
         double px = map_x(c, n->x), py = map_y(c, n->y);
-        if (point_box_dist(px, py, b) > 0.7 * f) {
-            double qx = px < b.x ? b.x : px > b.x + b.w ? b.x + b.w : px;
-            double qy = py < b.y ? b.y : py > b.y + b.h ? b.y + b.h : py;
+        if (point_box_dist(px, py, b) > leader_min(c)) {
+            double qx, qy;
+            leader_end(px, py, b, &qx, &qy);
             double dx = qx - px, dy = qy - py, d = sqrt(dx * dx + dy * dy);
             double r = 0.45 * f;        /* start outside the marker */
             cairo_new_path(cr);
@@ -531,11 +675,38 @@ static void draw_notes(chart_ctx *c)
         cairo_rectangle(cr, b.x, b.y, b.w, b.h);
         cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
         cairo_fill(cr);
-        text_draw(c, n->markup, NOTE_SCALE, b.x, b.y, 0, 0, 0, "note");
+        char buf[64];
+        note_text(c, i, buf, sizeof buf);
+        text_draw(c, buf, NOTE_SCALE, b.x, b.y, 0, 0, 0, "note");
     }
 }
 
 /* ---- legend -------------------------------------------------------------- */
+
+/* Legend entries: the chart's own, then (numbered notes) one key row per
+ * note, whose swatch is the note's number. */
+static int legend_n(const chart_ctx *c)
+{
+    return c->ch->n_legend + (c->notes_numbered ? c->ch->n_notes : 0);
+}
+
+static const char *legend_markup(const chart_ctx *c, int i)
+{
+    return i < c->ch->n_legend ? c->ch->legend[i].markup : c->ch->notes[i - c->ch->n_legend].markup;
+}
+
+static void legend_swatch(cairo_t *cr, gs_line_style st, double x, double y, double len);
+
+static void legend_entry_swatch(chart_ctx *c, int i, double x, double y, double len)
+{
+    if (i < c->ch->n_legend) {
+        legend_swatch(c->cr, c->ch->legend[i].style, x, y, len);
+        return;
+    }
+    char buf[16];
+    snprintf(buf, sizeof buf, "%d", i - c->ch->n_legend + 1);
+    text_draw(c, buf, NOTE_SCALE, x + 0.5 * len, y, 0.5, 0.5, 0, "key");
+}
 
 typedef struct legend_geom {
     double w, h, row_h, swatch, gap, pad;
@@ -550,14 +721,14 @@ static legend_geom legend_measure(chart_ctx *c)
     g.pad = 0.5 * f;
     g.row_h = 0;
     double wmax = 0;
-    for (int i = 0; i < c->ch->n_legend; i++) {
+    for (int i = 0; i < legend_n(c); i++) {
         double w, h;
-        text_size(c, c->ch->legend[i].markup, 1.0, &w, &h);
+        text_size(c, legend_markup(c, i), 1.0, &w, &h);
         if (w > wmax) wmax = w;
         if (h > g.row_h) g.row_h = h;
     }
     g.w = 2 * g.pad + g.swatch + g.gap + wmax;
-    g.h = 2 * g.pad + c->ch->n_legend * g.row_h;
+    g.h = 2 * g.pad + legend_n(c) * g.row_h;
     return g;
 }
 
@@ -646,7 +817,7 @@ static void legend_swatch(cairo_t *cr, gs_line_style st, double x, double y, dou
 static double entry_width(chart_ctx *c, const legend_geom *g, int i)
 {
     double w, h;
-    text_size(c, c->ch->legend[i].markup, 1.0, &w, &h);
+    text_size(c, legend_markup(c, i), 1.0, &w, &h);
     return g->swatch + g->gap + w + 1.2 * c->font_pt;
 }
 
@@ -655,7 +826,7 @@ static int outside_rows(chart_ctx *c, const legend_geom *g)
 {
     int rows = 1;
     double x = 0;
-    for (int i = 0; i < c->ch->n_legend; i++) {
+    for (int i = 0; i < legend_n(c); i++) {
         double w = entry_width(c, g, i);
         if (x > 0 && x + w > c->aw) { rows++; x = 0; }
         x += w;
@@ -670,12 +841,12 @@ static void draw_legend_outside(chart_ctx *c, const legend_geom *g)
     int rows = outside_rows(c, g);
     double y0 = c->ay - c->extra_top, x = 0;
     int row = 0;
-    for (int i = 0; i < c->ch->n_legend; i++) {
+    for (int i = 0; i < legend_n(c); i++) {
         double w = entry_width(c, g, i);
         if (x > 0 && x + w > c->aw) { row++; x = 0; }
         double yc = y0 + (row + 0.5) * g->row_h, bx = c->ax + x;
-        legend_swatch(c->cr, c->ch->legend[i].style, bx, yc, g->swatch);
-        text_draw(c, c->ch->legend[i].markup, 1.0, bx + g->swatch + g->gap, yc, 0, 0.5, 0, "legend");
+        legend_entry_swatch(c, i, bx, yc, g->swatch);
+        text_draw(c, legend_markup(c, i), 1.0, bx + g->swatch + g->gap, yc, 0, 0.5, 0, "legend");
         x += w;
     }
     if (c->info) {
@@ -691,7 +862,7 @@ static void draw_legend_outside(chart_ctx *c, const legend_geom *g)
 
 static void draw_legend(chart_ctx *c)
 {
-    if (c->ch->n_legend == 0) return;
+    if (legend_n(c) == 0) return;
     legend_geom g = legend_measure(c);
     if (c->legend_outside) {
         draw_legend_outside(c, &g);
@@ -708,10 +879,10 @@ static void draw_legend(chart_ctx *c)
     cairo_set_line_width(cr, 0.5);
     cairo_set_dash(cr, NULL, 0, 0);
     cairo_stroke(cr);
-    for (int i = 0; i < c->ch->n_legend; i++) {
+    for (int i = 0; i < legend_n(c); i++) {
         double yc = by + g.pad + (i + 0.5) * g.row_h;
-        legend_swatch(cr, c->ch->legend[i].style, bx + g.pad, yc, g.swatch);
-        text_draw(c, c->ch->legend[i].markup, 1.0, bx + g.pad + g.swatch + g.gap, yc, 0, 0.5, 0, "legend");
+        legend_entry_swatch(c, i, bx + g.pad, yc, g.swatch);
+        text_draw(c, legend_markup(c, i), 1.0, bx + g.pad + g.swatch + g.gap, yc, 0, 0.5, 0, "legend");
     }
     if (c->info) {
         c->info->has_legend = 1;
@@ -728,7 +899,7 @@ static void draw_legend(chart_ctx *c)
 static int layout_with_legend(chart_ctx *c, double width, double height)
 {
     if (layout(c, width, height, 0)) return -1;
-    if (c->ch->n_legend == 0) return 0;
+    if (legend_n(c) == 0) return 0;
     legend_geom g = legend_measure(c);
     double bx, by;
     long covered;

@@ -679,9 +679,10 @@ static int boxes_intersect(const gs_plot_text *a, const gs_plot_text *b)
 /* Looping runs come back to the same xi: fixture B (a 12 m circle every
  * 60 s) is at the same north at t = 0 and 150 s and at t = 50 and 100 s;
  * a 50 s circle is at the same north at all five instants. The five
- * "t = ..." labels must all be drawn, none overlapping another, none over
- * an SF marker, all inside the plot area and each near its own marker. */
-static void check_instant_labels(const gs_run_data *run, const char *what)
+ * "t = ..." labels (or their numbers, keyed in the legend) must all be
+ * drawn, none overlapping another, none over an SF marker, all inside the
+ * plot area and each near its own marker. Returns 1 if numbers were used. */
+static int check_instant_labels(const gs_run_data *run, const char *what)
 {
     const gs_run_data *runs[1] = {run};
     gs_plot_info in;
@@ -703,9 +704,15 @@ static void check_instant_labels(const gs_run_data *run, const char *what)
         /* the i-th instant is at t0 + i (t1 - t0) / 4, a sample of the 0.1 s grid */
         size_t k = (size_t)lround((t1 - t0) * i / 4.0 / 0.1);
         double mx = frame_px(&in, run->col[GS_COL_SF_NORTH][k]), my = frame_py(&in, run->col[GS_COL_SF_DOWN][k]);
-        char want[32];
+        char want[32], num[16];
         snprintf(want, sizeof want, "t = %.0f s", run->col[GS_COL_T][k]);
-        assert_string_equal(a->text, want);
+        snprintf(num, sizeof num, "%d", i + 1);
+        /* a label, or (points too crowded) its number with the time in the legend key */
+        if (strcmp(a->text, want) != 0) {
+            assert_string_equal(a->text, num);
+            if (!has_text(&in, "key", num) || !has_text(&in, "legend", want))
+                fail_msg("%s: note %s has no key entry '%s'", what, num, want);
+        }
         double dx = mx < a->x ? a->x - mx : mx > a->x + a->w ? mx - a->x - a->w : 0;
         double dy = my < a->y ? a->y - my : my > a->y + a->h ? my - a->y - a->h : 0;
         if (hypot(dx, dy) > 6 * f) fail_msg("%s: label '%s' is %.0f pt from its marker", what, a->text, hypot(dx, dy));
@@ -716,12 +723,14 @@ static void check_instant_labels(const gs_run_data *run, const char *what)
                 fail_msg("%s: label '%s' covers the marker of instant %d", what, a->text, m);
         }
     }
+    return !strcmp(notes[0]->text, "1");
 }
 
 static void test_vertical_labels_apart(void **state)
 {
     fx *f = *state;
-    check_instant_labels(&f->b, "12 m circle, 60 s");
+    /* two pairs of coinciding points: room for labels beside them */
+    assert_int_equal(check_instant_labels(&f->b, "12 m circle, 60 s"), 0);
     char dir[700];
     snprintf(dir, sizeof dir, "%s/L", f->tmp);
     fixture_desc dl = {.radius_m = 12, .period_s = 50, .duration_s = 200};
@@ -731,7 +740,10 @@ static void test_vertical_labels_apart(void **state)
     assert_int_equal(gs_run_data_load(&l, dir, &err), 0);
     /* the premise: all five instants within a few cm of one xi */
     for (int k = 1; k < 5; k++) assert_float_equal(l.col[GS_COL_SF_NORTH][k * 500], l.col[GS_COL_SF_NORTH][0], 1e-6);
-    check_instant_labels(&l, "12 m circle, 50 s");
+    /* five markers within 0.22 m of depth, about one marker height at this
+     * scale: whichever spot a label takes, another point is nearer to it
+     * than its own, so the labels become numbers with a key */
+    assert_int_equal(check_instant_labels(&l, "12 m circle, 50 s"), 1);
     gs_run_data_free(&l);
 }
 
