@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "../scene/json_write.h"
 #include "hash.h"
 
 typedef struct hash_row {
@@ -28,31 +29,38 @@ static void hash_usage(FILE *f)
             "exit status: 0 all hashed, 2 bad input (nothing is printed then)\n");
 }
 
-static void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-        else if (c < 0x20) fprintf(f, "\\u%04x", c);
-        else fputc(c, f);
-    }
-    fputc('"', f);
-}
-
 static void print_json(const hash_row *rows, int n)
 {
-    printf("{\n  \"program\": \"glidesim\",\n  \"version\": \"%s\",\n", GLIDESIM_VERSION);
-    printf("  \"exact_hash\": \"" GS_EXACT_HASH_NAME " of uint32le width, uint32le height, RGBA8 rows top-down\",\n");
-    printf("  \"perceptual_hash\": \"" GS_PHASH_NAME ": 64-bit DCT pHash of 32x32 area-averaged BT.601 luma\",\n");
-    printf("  \"images\": [");
+    gs_json j;
+    gs_json_init(&j, stdout, 0);
+    gs_json_object_begin(&j);
+    gs_json_key(&j, "program");
+    gs_json_string(&j, "glidesim");
+    gs_json_key(&j, "version");
+    gs_json_string(&j, GLIDESIM_VERSION);
+    gs_json_key(&j, "exact_hash");
+    gs_json_string(&j, GS_EXACT_HASH_NAME " of uint32le width, uint32le height, RGBA8 rows top-down");
+    gs_json_key(&j, "perceptual_hash");
+    gs_json_string(&j, GS_PHASH_NAME ": 64-bit DCT pHash of 32x32 area-averaged BT.601 luma");
+    gs_json_key(&j, "images");
+    gs_json_array_begin(&j);
     for (int i = 0; i < n; i++) {
-        printf("%s\n    {\"path\": ", i ? "," : "");
-        json_string(stdout, rows[i].path);
-        printf(", \"width\": %d, \"height\": %d, \"exact\": \"%s\", \"phash\": \"%s\"}",
-               rows[i].width, rows[i].height, rows[i].exact, rows[i].phash);
+        gs_json_object_begin(&j);
+        gs_json_key(&j, "path");
+        gs_json_string(&j, rows[i].path);
+        gs_json_key(&j, "width");
+        gs_json_int(&j, rows[i].width);
+        gs_json_key(&j, "height");
+        gs_json_int(&j, rows[i].height);
+        gs_json_key(&j, "exact");
+        gs_json_string(&j, rows[i].exact);
+        gs_json_key(&j, "phash");
+        gs_json_string(&j, rows[i].phash);
+        gs_json_object_end(&j);
     }
-    printf("\n  ]\n}\n");
+    gs_json_array_end(&j);
+    gs_json_object_end(&j);
+    fputc('\n', stdout);
 }
 
 static int hash_one(const char *path, hash_row *row)
