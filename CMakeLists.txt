@@ -10,7 +10,6 @@ endif()
 
 option(GLIDESIM_WERROR "Treat warnings as errors" OFF)
 option(GLIDESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(GLIDESIM_RENDER "Build the OpenGL renderer" ON)
 
 # -ffp-contract=off: no fused multiply-add contraction, so results do not
 # depend on which instructions the compiler picks (determinism, see docs/model.md).
@@ -39,7 +38,7 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/imgcheck/CMakeLists.txt)
   add_subdirectory(imgcheck)
 endif()
-if(GLIDESIM_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(app)
