@@ -1,7 +1,7 @@
 /* golden_config: what the golden_*.c files of `glidesim golden` share before
- * anything else: whether this build has the renderer (without it,
- * GLIDESIM_RENDER=OFF, there are no frames to check and those files compile
- * to nothing) and the fixed limits of a case. */
+ * anything else: whether the renderer's header is reachable (when a program
+ * is built without gs_render these files compile to nothing) and the fixed
+ * limits of a case. */
 #ifndef GS_GOLDEN_CONFIG_H
 #define GS_GOLDEN_CONFIG_H
 
