@@ -19,9 +19,8 @@
 #include "atomic_file.h"
 #include "cli_common.h"
 #include "commands.h"
-#include "output_csv.h"
-#include "output_summary.h"
 #include "progress.h"
+#include "run_outputs.h"
 
 static const char *opt_png_every, *opt_backend, *opt_video, *opt_msaa;
 static int opt_png, opt_no_video;
@@ -52,40 +51,6 @@ static void on_frame(void *user, long done, long total)
 {
     (void)total;
     gs_progress_update((gs_progress *)user, (double)done);
-}
-
-static int write_run_outputs(const char *dir, const gs_scene *sc, const gs_record *rec, gs_error *err)
-{
-    gs_metrics m;
-    gs_metrics_compute(rec, &sc->sim, &m);
-    char path[1100];
-    gs_atomic_file csv, sum;
-    memset(&csv, 0, sizeof csv);
-    memset(&sum, 0, sizeof sum);
-    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
-    if (gs_atomic_open(&csv, path, err))
-        return -1;
-    snprintf(path, sizeof path, "%s/summary.json", dir);
-    if (gs_atomic_open(&sum, path, err)) {
-        gs_atomic_abort(&csv);
-        return -1;
-    }
-    int rc = 0;
-    if (gs_output_csv_write(csv.f, rec))
-        rc = gs_error_set(err, GS_ERR_IO, csv.path, 0, NULL, "write error");
-    else if (gs_output_summary_write(sum.f, sc, &m, rec->n))
-        rc = gs_error_set(err, GS_ERR_IO, sum.path, 0, NULL, "write error");
-    else if (gs_atomic_commit(&csv, err))
-        rc = -1;
-    else if (gs_atomic_commit(&sum, err)) {
-        unlink(csv.path);
-        rc = -1;
-    }
-    if (rc) {
-        gs_atomic_abort(&csv);
-        gs_atomic_abort(&sum);
-    }
-    return rc;
 }
 
 /* The output folder must exist (or be creatable) and be writable before
@@ -184,8 +149,11 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     gs_render_run_result res;
     int rc = gs_render_run(&d, &rec, &res, &err);
     gs_progress_finish(&prog, rc == 0);
-    if (rc == 0)
-        rc = write_run_outputs(dir, sc, &rec, &err);
+    if (rc == 0) {
+        gs_metrics m;
+        gs_metrics_compute(&rec, &sc->sim, &m);
+        rc = gs_run_outputs_write(dir, sc, &rec, &m, &err);
+    }
     gs_record_free(&rec);
     if (rc) {
         gs_cli_print_error(&err);

@@ -5,7 +5,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "../scene/scene.h"
 #include "../sim/constants.h"
@@ -15,8 +14,8 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "output_csv.h"
-#include "output_summary.h"
 #include "progress.h"
+#include "run_outputs.h"
 
 static const gs_cli_desc RUN_CLI = {
     .command = "run",
@@ -35,43 +34,6 @@ static int on_progress(void *user, double t_s, double duration_s)
     (void)duration_s;
     gs_progress_update((gs_progress *)user, t_s);
     return 0;
-}
-
-typedef struct run_outputs {
-    gs_atomic_file csv, summary;
-} run_outputs;
-
-static int write_outputs(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
-                         gs_error *err)
-{
-    char path[1100];
-    run_outputs o;
-    memset(&o, 0, sizeof o);
-    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
-    if (gs_atomic_open(&o.csv, path, err)) return -1;
-    snprintf(path, sizeof path, "%s/summary.json", dir);
-    if (gs_atomic_open(&o.summary, path, err)) {
-        gs_atomic_abort(&o.csv);
-        return -1;
-    }
-    if (gs_output_csv_write(o.csv.f, rec)) {
-        gs_error_set(err, GS_ERR_IO, o.csv.path, 0, NULL, "write error");
-        goto fail;
-    }
-    if (gs_output_summary_write(o.summary.f, sc, m, rec->n)) {
-        gs_error_set(err, GS_ERR_IO, o.summary.path, 0, NULL, "write error");
-        goto fail;
-    }
-    if (gs_atomic_commit(&o.csv, err)) goto fail;
-    if (gs_atomic_commit(&o.summary, err)) {
-        unlink(o.csv.path);  /* a CSV without its summary would look like a finished run */
-        goto fail;
-    }
-    return 0;
-fail:
-    gs_atomic_abort(&o.csv);
-    gs_atomic_abort(&o.summary);
-    return -1;
 }
 
 /* What a diverged run got through, under a name no reader mistakes for a
@@ -136,7 +98,7 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
         gs_progress_finish(&prog, 1);
         gs_metrics m;
         gs_metrics_compute(&rec, gs_sim_get_desc(sim), &m);
-        if (write_outputs(dir, sc, &rec, &m, &err)) {
+        if (gs_run_outputs_write(dir, sc, &rec, &m, &err)) {
             gs_cli_print_error(&err);
             status = 1;
         } else if (!cli->quiet) {
