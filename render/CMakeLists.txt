@@ -25,3 +25,5 @@ target_compile_definitions(gs_render PUBLIC CGLM_ALL_UNALIGNED=1)
 # Link libOSMesa and libEGL only, never libGL/libOpenGL: the gl* entry points
 # must come from libOSMesa (see shared rendering notes).
 target_link_libraries(gs_render PUBLIC gs_sim PkgConfig::GS_RENDER_DEPS Threads::Threads m)
+# the figure layout (render.layout: figure) draws its panels with the plot library
+target_link_libraries(gs_render PUBLIC gs_plot)

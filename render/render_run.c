@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "../sim/constants.h"
+#include "figure_layout.h"
 #include "frame_queue.h"
 #include "render_run.h"
 
@@ -55,6 +56,32 @@ long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim,
     if (end <= start)
         return 0;
     return (long)floor((end - start) * fps + 0.5);
+}
+
+static int is_figure_layout(const gs_render_settings *rs)
+{
+    return strcmp(rs->layout, "figure") == 0;
+}
+
+/* The figure panels' axes span the whole run, so the run is simulated once
+ * before the frames are (a fraction of a second for the paper's 200 s
+ * runs); the frame pass repeats it step for step. */
+static gs_figure_layout *figure_layout_for(const gs_sim_desc *simd, int width, int height,
+                                           const char *name, gs_error *err)
+{
+    gs_sim *sim = gs_sim_make(simd, err);
+    if (!sim)
+        return NULL;
+    gs_record rec;
+    gs_record_init(&rec);
+    gs_figure_layout *fl = NULL;
+    if (gs_sim_run(sim, &rec, NULL, NULL, err) == 0) {
+        gs_figure_layout_desc fd = {.width = width, .height = height, .run = &rec, .name = name};
+        fl = gs_figure_layout_make(&fd, err);
+    }
+    gs_record_free(&rec);
+    gs_sim_free(sim);
+    return fl;
 }
 
 /* Steps the sim, keeping the samples on both sides of the wanted time. */
@@ -135,27 +162,42 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     double t0;
     long nframes = gs_render_frame_count(d->settings, d->sim, &t0);
 
+    int frame_w = rd.width, frame_h = rd.height;
+    gs_figure_layout *fig = NULL;
+    if (is_figure_layout(d->settings)) {
+        if (!(fig = figure_layout_for(d->sim, frame_w, frame_h, d->title, err)))
+            return -1;
+        gs_figure_layout_view_size(fig, &rd.width, &rd.height);
+    }
+
     gs_sim *sim = gs_sim_make(d->sim, err);
-    if (!sim)
+    if (!sim) {
+        gs_figure_layout_free(fig);
         return -1;
+    }
     rd.vehicle = &gs_sim_get_desc(sim)->vehicle;   /* defaults resolved */
     gs_renderer *r = gs_renderer_make(&rd, err);
     if (!r) {
+        gs_figure_layout_free(fig);
         gs_sim_free(sim);
         return -1;
     }
     snprintf(res->gl_renderer, sizeof res->gl_renderer, "%s", gs_renderer_gl_renderer(r));
     snprintf(res->gl_version, sizeof res->gl_version, "%s", gs_renderer_gl_version(r));
-    gs_video_desc vd = {.path = d->video_path, .width = rd.width, .height = rd.height, .fps = fps,
+    gs_video_desc vd = {.path = d->video_path, .width = frame_w, .height = frame_h, .fps = fps,
                         .codec = d->settings->codec, .crf = d->settings->crf,
                         .preset = d->settings->preset};
-    gs_frame_queue_desc qd = {.width = rd.width, .height = rd.height, .video = d->video_path ? &vd : NULL};
-    uint8_t *rgba = malloc((size_t)rd.width * (size_t)rd.height * 4);
-    gs_frame_queue *q = rgba ? gs_frame_queue_make(&qd, err) : NULL;
+    gs_frame_queue_desc qd = {.width = frame_w, .height = frame_h, .video = d->video_path ? &vd : NULL};
+    uint8_t *rgba = malloc((size_t)frame_w * (size_t)frame_h * 4);
+    uint8_t *view = fig ? malloc((size_t)rd.width * (size_t)rd.height * 4) : rgba;
+    gs_frame_queue *q = rgba && view ? gs_frame_queue_make(&qd, err) : NULL;
     if (!q) {
-        if (!rgba)
+        if (!rgba || !view)
             gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+        if (view != rgba)
+            free(view);
         free(rgba);
+        gs_figure_layout_free(fig);
         gs_renderer_free(r);
         gs_sim_free(sim);
         return -1;
@@ -173,7 +215,9 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
         int more = k + 1 < nframes;
         if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, err)) != 0)
             break;
-        if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, rgba, err)) != 0)
+        if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, view, err)) != 0)
+            break;
+        if (fig && (rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err)) != 0)
             break;
         char png[1100] = "";
         if (d->png_dir && k % every == 0) {
@@ -194,7 +238,10 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
         *err = qerr;
         rc = -1;
     }
+    if (view != rgba)
+        free(view);
     free(rgba);
+    gs_figure_layout_free(fig);
     gs_renderer_free(r);
     gs_sim_free(sim);
     res->wall_s = wall_now() - t_start;
@@ -208,12 +255,25 @@ int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs,
     if (gs_render_desc_from_settings(rs, simd, &rd, err))
         return -1;
     rd.hud = -1;
+    gs_figure_layout *fig = NULL;
+    uint8_t *view = rgba;
+    if (is_figure_layout(rs)) {
+        if (!(fig = figure_layout_for(simd, rd.width, rd.height, NULL, err)))
+            return -1;
+        gs_figure_layout_view_size(fig, &rd.width, &rd.height);
+        if (!(view = malloc((size_t)rd.width * (size_t)rd.height * 4))) {
+            gs_figure_layout_free(fig);
+            return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+        }
+    }
     gs_sim *sim = gs_sim_make(simd, err);
-    if (!sim)
-        return -1;
-    rd.vehicle = &gs_sim_get_desc(sim)->vehicle;   /* defaults resolved */
-    gs_renderer *r = gs_renderer_make(&rd, err);
-    int rc = r ? 0 : -1;
+    gs_renderer *r = NULL;
+    int rc = sim ? 0 : -1;
+    if (rc == 0) {
+        rd.vehicle = &gs_sim_get_desc(sim)->vehicle;   /* defaults resolved */
+        r = gs_renderer_make(&rd, err);
+        rc = r ? 0 : -1;
+    }
     stepper st;
     gs_sample s;
     if (rc == 0)
@@ -221,7 +281,12 @@ int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs,
     if (rc == 0)
         rc = stepper_sample_at(&st, t, &s, err);
     if (rc == 0)
-        rc = gs_renderer_frame(r, gs_sim_get_wave_field(sim), &s, rgba, err);
+        rc = gs_renderer_frame(r, gs_sim_get_wave_field(sim), &s, view, err);
+    if (rc == 0 && fig)
+        rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err);
+    if (view != rgba)
+        free(view);
+    gs_figure_layout_free(fig);
     gs_renderer_free(r);
     gs_sim_free(sim);
     return rc;

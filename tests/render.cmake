@@ -2,13 +2,17 @@
 # (no GL, fast), frames rendered in-process at 320x180 (sizes, regions, the
 # float where the camera says, determinism, OSMesa = EGL), and `glidesim
 # render` as a subprocess (MP4 decoded back, PNGs across LP_NUM_THREADS, bad
-# input -> exit 2).
+# input -> exit 2), and the figure layout (view + live plot panels) at
+# 320x180.
 if(TARGET gs_render)
   pkg_check_modules(GS_RENDER_TEST_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
   gs_add_test(test_render_sea SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_sea.c LIBS gs_render)
   gs_add_test(test_render_frame SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_frame.c LIBS gs_render)
   # Mesa and LLVM keep some allocations for the life of the process
   set_property(TEST test_render_frame APPEND PROPERTY ENVIRONMENT
+               "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_render_lsan.supp")
+  gs_add_test(test_render_figure SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_figure.c LIBS gs_render)
+  set_property(TEST test_render_figure APPEND PROPERTY ENVIRONMENT
                "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_render_lsan.supp")
   gs_add_test(test_render_cli
               SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
