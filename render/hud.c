@@ -104,7 +104,9 @@ gs_hud *gs_hud_make(const gs_hud_desc *desc)
     pango_font_description_set_absolute_size(h->font, h->px * PANGO_SCALE);
     h->font_small = pango_font_description_from_string("DejaVu Sans");
     pango_font_description_set_absolute_size(h->font_small, h->px * 0.8 * PANGO_SCALE);
-    h->info_w = (int)(h->px * 24);
+    /* wide enough for the heading line with a target (about 25 px units);
+     * the panel itself is fitted to the text */
+    h->info_w = (int)(h->px * 30);
     h->info_h = (int)(h->px * 12);
     h->bar_w = (int)(h->px * 5.2);
     h->bar_h = (int)(desc->height * 0.5);
