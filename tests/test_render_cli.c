@@ -5,7 +5,9 @@
  * bit-identical across runs and llvmpipe thread counts (LP_NUM_THREADS); bad
  * input (unknown camera, odd size, fractional fps, unknown codec, unwritable
  * output folder)
- * exits 2 with a message naming the key or path and writes nothing. */
+ * exits 2 with a message naming the key or path and writes nothing. The
+ * figure layout: MP4 and PNGs of the frame size, the panels' white column
+ * on the right, and still the run outputs of `glidesim run`. */
 #define _POSIX_C_SOURCE 200809L
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -168,6 +170,55 @@ static void test_frames_identical_across_threads(void **state)
     free(b);
 }
 
+static void test_figure_layout(void **state)
+{
+    (void)state;
+    char dir[1024], run_dir[1024], path[1200], path2[1200];
+    cli_fresh_dir("render_figure", dir, sizeof dir);
+    const char *args[] = {"render", SCENE, "-o", dir, SHORT, "--set", "render.layout=figure",
+                          "--set", "render.start_s=0.9", "--png", "-q", NULL};
+    cli_result r = run_render(args);
+    assert_int_equal(r.status, 0);
+    cli_result_free(&r);
+    snprintf(path, sizeof path, "%s/demo.mp4", dir);
+    char codec[32];
+    int w, h, fmt;
+    double dur;
+    assert_int_equal(decode_all(path, codec, &w, &h, &fmt, &dur), 3);   /* 0.9 .. 1.0 s */
+    assert_int_equal(w, 320);
+    assert_int_equal(h, 180);
+    uint8_t *px = read_frame(dir, 2);
+    /* the right third is the panels' white column, the left the sea */
+    long white_right = 0, white_left = 0;
+    for (int y = 0; y < 180; y++)
+        for (int x = 0; x < 320; x++) {
+            const uint8_t *p = px + ((size_t)y * 320 + x) * 4;
+            int white = p[0] == 255 && p[1] == 255 && p[2] == 255;
+            if (x >= 230) white_right += white;
+            if (x < 200) white_left += white;
+        }
+    assert_true(white_right > 90 * 180 / 2);
+    assert_true(white_left < 200 * 180 / 100);
+    free(px);
+
+    /* simulating the run ahead for the panels' axes changes nothing recorded */
+    cli_fresh_dir("render_figure_run", run_dir, sizeof run_dir);
+    const char *rargs[] = {"run", SCENE, "-o", run_dir, "--set", "sim.duration_s=1", "-q", NULL};
+    r = run_render(rargs);
+    assert_int_equal(r.status, 0);
+    cli_result_free(&r);
+    size_t la, lb;
+    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
+    snprintf(path2, sizeof path2, "%s/timeseries.csv", run_dir);
+    char *a = cli_read_file(path, &la), *b = cli_read_file(path2, &lb);
+    assert_non_null(a);
+    assert_non_null(b);
+    assert_int_equal(la, lb);
+    assert_memory_equal(a, b, la);
+    free(a);
+    free(b);
+}
+
 static void expect_bad_input(const char *name, const char *const *extra, int nextra, const char *needle)
 {
     char dir[1024];
@@ -224,6 +275,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_mp4_decodes_back),
         cmocka_unit_test(test_frames_identical_across_threads),
+        cmocka_unit_test(test_figure_layout),
         cmocka_unit_test(test_bad_input_exit_2),
         cmocka_unit_test(test_unwritable_output_exit_2),
     };
