@@ -35,6 +35,9 @@ int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc
     if (gs_gl_backend_parse(rs->backend, &d->backend) != 0)
         return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.backend",
                             "unknown backend '%s' (osmesa, egl)", rs->backend);
+    if (rs->layout[0] && strcmp(rs->layout, "plain") && strcmp(rs->layout, "figure"))
+        return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.layout", "unknown layout '%s' (plain, figure)",
+                            rs->layout);
     d->camera.distance_m = rs->camera_distance_m;
     d->camera.elevation_deg = rs->camera_elevation_deg;
     d->camera.azimuth_deg = rs->camera_azimuth_deg;

@@ -240,6 +240,20 @@ static void test_small_preview(void **state)
     free(f);
 }
 
+static void test_unknown_layout(void **state)
+{
+    (void)state;
+    gs_sim_desc d = scene_desc(0);
+    gs_render_settings rs = settings("figures", "", W, H);
+    uint8_t *px = malloc((size_t)W * H * 4);
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    assert_int_equal(gs_render_scene_frame(&d, &rs, 1.0, px, &err), -1);
+    assert_string_equal(err.key, "render.layout");
+    assert_non_null(strstr(err.message, "figures"));
+    free(px);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -248,6 +262,7 @@ int main(void)
         cmocka_unit_test(test_deterministic_and_backends_agree),
         cmocka_unit_test(test_with_and_without_heading_target),
         cmocka_unit_test(test_small_preview),
+        cmocka_unit_test(test_unknown_layout),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
