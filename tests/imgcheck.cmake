@@ -10,7 +10,7 @@ if(TARGET gs_imgcheck)
   gs_add_test(test_imgcheck_cli
               SOURCES test_imgcheck_cli.c ${PROJECT_SOURCE_DIR}/app/cmd_hash.c
                       ${PROJECT_SOURCE_DIR}/app/cmd_compare.c
-              LIBS gs_imgcheck)
+              LIBS gs_imgcheck gs_scene)
   target_include_directories(test_imgcheck_cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 endif()
 
