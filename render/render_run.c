@@ -42,6 +42,7 @@ int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc
     d->camera.elevation_deg = rs->camera_elevation_deg;
     d->camera.azimuth_deg = rs->camera_azimuth_deg;
     d->camera.fov_deg = rs->camera_fov_deg;
+    d->tension_max_n = rs->tension_max_n;
     d->vehicle = &sim->vehicle;
     d->hs_m = sim->sea.hs_m;
     d->tp_s = sim->sea.peak_frequency_rad_s > 0 ? 2.0 * GS_PI / sim->sea.peak_frequency_rad_s

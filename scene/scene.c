@@ -106,6 +106,7 @@ static const gs_key_spec SCENE_KEYS[] = {
     STR("render.preset", render.preset),
     CHOICE("render.backend", render.backend, BACKENDS),
     CHOICE("render.layout", render.layout, LAYOUTS),
+    NUM("render.tension_max_n", render.tension_max_n, 0, 1e7, OPEN_LO),
     NUM("render.start_s", render.start_s, 0, 1e6, 0),
     NUM("render.end_s", render.end_s, 0, 1e6, OPEN_LO),
 };
@@ -399,5 +400,6 @@ gs_render_settings gs_render_settings_resolve(const gs_render_settings *r)
     if (!o.preset[0]) snprintf(o.preset, sizeof o.preset, "veryfast");
     if (!o.backend[0]) snprintf(o.backend, sizeof o.backend, "osmesa");
     if (!o.layout[0]) snprintf(o.layout, sizeof o.layout, "plain");
+    if (!(o.tension_max_n > 0)) o.tension_max_n = 1000;
     return o;
 }

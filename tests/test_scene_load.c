@@ -140,6 +140,15 @@ static void test_set_overrides(void **state)
     assert_true(sc.sim.vehicle.sg.body.mass_kg == 41.0);
     gs_scene_free(&sc);
 
+    /* The tension colour bar: 0 means the documented 1000 N; a value is kept. */
+    const char *set_tmax[] = {"render.tension_max_n=5000"};
+    assert_int_equal(scene_test_load(&sc, "tmax", MINIMAL, set_tmax, 1, &err), 0);
+    assert_true(sc.render.tension_max_n == 5000.0);
+    gs_scene_free(&sc);
+    assert_int_equal(scene_test_load(&sc, "tmax0", MINIMAL, NULL, 0, &err), 0);
+    assert_true(gs_render_settings_resolve(&sc.render).tension_max_n == 1000.0);
+    gs_scene_free(&sc);
+
     /* A whole section as a YAML map. */
     const char *set_map[] = {"current={speed_m_s: 0.2, direction_deg: 90}"};
     assert_int_equal(scene_test_load(&sc, "set_map", MINIMAL, set_map, 1, &err), 0);
