@@ -58,9 +58,11 @@ static void on_frame(void *user, long done, long total)
  * minutes of rendering start. */
 static int check_output_dir(const char *dir, gs_error *err)
 {
-    if (gs_make_dirs(dir, err))
-        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "cannot create the output folder: %s",
-                            err->message);
+    if (gs_make_dirs(dir, err)) {
+        char why[sizeof err->message + sizeof err->file + 8];   /* err is rewritten below */
+        snprintf(why, sizeof why, "%s: %s", err->file, err->message);
+        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "cannot create the output folder (%s)", why);
+    }
     if (access(dir, W_OK) != 0)
         return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "output folder not writable: %s",
                             strerror(errno));
