@@ -157,9 +157,11 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         gs_metrics_compute(&rec, &sc->sim, &m);
         rc = gs_run_outputs_write(dir, sc, &rec, &m, &err);
     }
+    if (rc && err.kind == GS_ERR_DIVERGED) gs_run_outputs_write_partial(dir, &rec, cli->quiet);
     gs_record_free(&rec);
     if (rc) {
         gs_cli_print_error(&err);
+        rmdir(frames);   /* only if no frame was written */
         return gs_cli_exit_status(&err);
     }
     if (!cli->quiet) {

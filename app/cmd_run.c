@@ -36,24 +36,6 @@ static int on_progress(void *user, double t_s, double duration_s)
     return 0;
 }
 
-/* What a diverged run got through, under a name no reader mistakes for a
- * finished run: the rows just before a blow-up are what one wants to see. */
-static void write_partial(const char *dir, const gs_record *rec, int quiet)
-{
-    if (rec->n == 0) return;
-    char path[1100];
-    snprintf(path, sizeof path, "%s/timeseries.partial.csv", dir);
-    gs_atomic_file af;
-    gs_error err;
-    if (gs_atomic_open(&af, path, &err)) return;
-    if (gs_output_csv_write(af.f, rec) || gs_atomic_commit(&af, &err)) {
-        gs_atomic_abort(&af);
-        return;
-    }
-    if (!quiet)
-        fprintf(stderr, "glidesim: the rows up to t = %g s are in %s\n", rec->samples[rec->n - 1].t_s, path);
-}
-
 /* The few numbers one looks at first; the rest is in summary.json. */
 static void print_headline(const gs_scene *sc, const gs_metrics *m)
 {
@@ -93,7 +75,7 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
         gs_progress_finish(&prog, 0);
         gs_cli_print_error(&err);
         status = err.kind == GS_ERR_INPUT ? 2 : 1;
-        write_partial(dir, &rec, cli->quiet);
+        gs_run_outputs_write_partial(dir, &rec, cli->quiet);
     } else {
         gs_progress_finish(&prog, 1);
         gs_metrics m;

@@ -42,3 +42,19 @@ fail:
     gs_atomic_abort(&summary);
     return -1;
 }
+
+void gs_run_outputs_write_partial(const char *dir, const gs_record *rec, int quiet)
+{
+    if (rec->n == 0) return;
+    char path[1100];
+    snprintf(path, sizeof path, "%s/timeseries.partial.csv", dir);
+    gs_atomic_file af;
+    gs_error err;
+    if (gs_atomic_open(&af, path, &err)) return;
+    if (gs_output_csv_write(af.f, rec) || gs_atomic_commit(&af, &err)) {
+        gs_atomic_abort(&af);
+        return;
+    }
+    if (!quiet)
+        fprintf(stderr, "glidesim: the rows up to t = %g s are in %s\n", rec->samples[rec->n - 1].t_s, path);
+}

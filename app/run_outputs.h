@@ -15,4 +15,9 @@
 int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
                          gs_error *err);
 
+/* What a diverged run got through, as DIR/timeseries.partial.csv — a name no
+ * reader mistakes for a finished run; says where on stderr unless quiet.
+ * Nothing is written for an empty record or when writing fails. */
+void gs_run_outputs_write_partial(const char *dir, const gs_record *rec, int quiet);
+
 #endif
