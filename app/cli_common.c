@@ -3,6 +3,8 @@
  * values (which may start with '-') are never mistaken for options. */
 #include "cli_common.h"
 
+#include "../scene/scene.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -147,4 +149,13 @@ void gs_cli_output_dir(const gs_cli *cli, const char *scene_name, char *buf, siz
 {
     if (cli->out_dir) snprintf(buf, size, "%s", cli->out_dir);
     else snprintf(buf, size, "out/%s", scene_name);
+}
+
+int gs_cli_load_scene(const gs_cli *cli, gs_scene *sc)
+{
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    if (gs_scene_load(sc, cli->scene_path, cli->sets, cli->nsets, &err) == 0) return 0;
+    gs_cli_print_error(&err);
+    return 2;
 }

@@ -46,6 +46,11 @@ void gs_cli_free(gs_cli *cli);
 /* --help text on stdout. */
 void gs_cli_print_help(const gs_cli_desc *d);
 
+struct gs_scene;
+/* Loads the command's SCENE with its --set overrides. 0, or prints the error
+ * and returns 2 (the exit status for bad input). */
+int gs_cli_load_scene(const gs_cli *cli, struct gs_scene *sc);
+
 /* "out/<scene name>" unless -o was given. */
 void gs_cli_output_dir(const gs_cli *cli, const char *scene_name, char *buf, size_t size);
 

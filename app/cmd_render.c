@@ -186,10 +186,7 @@ int gs_cmd_render(int argc, char **argv)
     if (rc != GS_CLI_OK)
         return 2;
     gs_scene sc;
-    gs_error err;
-    memset(&err, 0, sizeof err);
-    if (gs_scene_load(&sc, cli.scene_path, cli.sets, cli.nsets, &err)) {
-        gs_cli_print_error(&err);
+    if (gs_cli_load_scene(&cli, &sc)) {
         gs_cli_free(&cli);
         return 2;
     }

@@ -12,6 +12,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+void cli_expect_status(const cli_result *r, int status)
+{
+    if (r->status != status)
+        fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
+}
+
 char *cli_read_file(const char *path, size_t *len)
 {
     FILE *f = fopen(path, "rb");

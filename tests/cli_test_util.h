@@ -15,6 +15,17 @@ typedef struct cli_result {
 cli_result cli_run(const char *cwd, const char *const *args);
 void cli_result_free(cli_result *r);
 
+/* The timeseries.csv header, written out here and not taken from
+ * app/output_csv.c: it is the interface the tests hold the program to. */
+#define CLI_CSV_HEADER                                                                            \
+    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"     \
+    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"         \
+    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"                                     \
+    "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg"
+
+/* Fails the current cmocka test, showing stderr, unless the exit status is status. */
+void cli_expect_status(const cli_result *r, int status);
+
 /* A fresh empty folder <build>/cli_tests/<name> (removed first if present). */
 const char *cli_fresh_dir(const char *name, char *buf, size_t size);
 /* Whole file, or NULL; *len gets its length. */

@@ -14,18 +14,6 @@
 
 #include "cli_test_util.h"
 
-/* Written out here, not taken from app/output_csv.c: it is the interface. */
-static const char HEADER[] =
-    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
-    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
-    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
-    "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
-
-static void expect_status(const cli_result *r, int status)
-{
-    if (r->status != status)
-        fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
-}
 
 static void expect_stderr(const cli_result *r, const char *text)
 {
@@ -55,7 +43,7 @@ static void test_bad_scene_creates_nothing(void **state)
 
     const char *bad_file[] = {"run", scene, "-o", out, NULL};
     cli_result r = cli_run(NULL, bad_file);
-    expect_status(&r, 2);
+    cli_expect_status(&r, 2);
     expect_stderr(&r, "glidesim: ");
     expect_stderr(&r, "bad.yaml:4: sea.hs_m: must be in [0, 20], got -1");
     cli_result_free(&r);
@@ -63,21 +51,21 @@ static void test_bad_scene_creates_nothing(void **state)
 
     const char *bad_set[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sea.hs_mm=1", "-o", out, NULL};
     r = cli_run(NULL, bad_set);
-    expect_status(&r, 2);
+    cli_expect_status(&r, 2);
     expect_stderr(&r, "glidesim: --set: sea.hs_mm: unknown key (did you mean sea.hs_m?)");
     cli_result_free(&r);
     assert_false(cli_path_exists(out));
 
     const char *missing[] = {"run", "no/such/scene.yaml", "-o", out, NULL};
     r = cli_run(NULL, missing);
-    expect_status(&r, 2);
+    cli_expect_status(&r, 2);
     expect_stderr(&r, "no/such/scene.yaml: cannot read");
     cli_result_free(&r);
     assert_false(cli_path_exists(out));
 
     const char *bad_option[] = {"run", "scenes/paper/turning_B.yaml", "--frobnicate", "-o", out, NULL};
     r = cli_run(NULL, bad_option);
-    expect_status(&r, 2);
+    cli_expect_status(&r, 2);
     expect_stderr(&r, "unknown option '--frobnicate'");
     cli_result_free(&r);
     assert_false(cli_path_exists(out));
@@ -93,13 +81,13 @@ static void test_divergence_writes_nothing(void **state)
     const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=5", "--set", "sim.dt_s=0.1",
                           "-o", dir, "-q", NULL};
     cli_result r = cli_run(NULL, args);
-    expect_status(&r, 1);
+    cli_expect_status(&r, 1);
     expect_stderr(&r, "diverged");
     cli_result_free(&r);
     /* Only the partial rows, under a name that says so. */
     assert_int_equal(cli_dir_count(dir), 1);
     char *partial = read_in(dir, "timeseries.partial.csv", NULL);
-    assert_true(!strncmp(partial, HEADER, strlen(HEADER)));
+    assert_true(!strncmp(partial, CLI_CSV_HEADER, strlen(CLI_CSV_HEADER)));
     free(partial);
 }
 
@@ -121,19 +109,19 @@ static void test_version_and_help(void **state)
     (void)state;
     const char *version[] = {"--version", NULL};
     cli_result r = cli_run(NULL, version);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     assert_string_equal(r.out, "glidesim " GLIDESIM_VERSION "\n");
     cli_result_free(&r);
 
     const char *help[] = {"--help", NULL};
     r = cli_run(NULL, help);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     assert_non_null(strstr(r.out, "  run "));
     cli_result_free(&r);
 
     const char *run_help[] = {"run", "--help", NULL};
     r = cli_run(NULL, run_help);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     assert_non_null(strstr(r.out, "usage: glidesim run SCENE"));
     assert_non_null(strstr(r.out, "--set KEY.PATH=VALUE"));
     assert_non_null(strstr(r.out, "-o, --output DIR"));
@@ -142,7 +130,7 @@ static void test_version_and_help(void **state)
 
     const char *nothing[] = {"run", NULL};
     r = cli_run(NULL, nothing);
-    expect_status(&r, 2);
+    cli_expect_status(&r, 2);
     expect_stderr(&r, "missing SCENE");
     cli_result_free(&r);
 }

@@ -17,18 +17,6 @@
 
 #include "cli_test_util.h"
 
-/* Written out here, not taken from app/output_csv.c: it is the interface. */
-static const char HEADER[] =
-    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
-    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
-    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
-    "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
-
-static void expect_status(const cli_result *r, int status)
-{
-    if (r->status != status)
-        fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
-}
 
 static char *read_in(const char *dir, const char *name, size_t *len)
 {
@@ -62,14 +50,14 @@ static void test_run_short_scene(void **state)
     char dir[1024];
     cli_fresh_dir("short", dir, sizeof dir);
     cli_result r = run_short(dir, "sim.duration_s=20", NULL);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     assert_string_equal(r.err, "");          /* --quiet */
     cli_result_free(&r);
     assert_int_equal(cli_dir_count(dir), 2);  /* no temporary files left behind */
 
     char *csv = read_in(dir, "timeseries.csv", NULL);
-    size_t hlen = strlen(HEADER);
-    assert_true(!strncmp(csv, HEADER, hlen) && csv[hlen] == '\n');
+    size_t hlen = strlen(CLI_CSV_HEADER);
+    assert_true(!strncmp(csv, CLI_CSV_HEADER, hlen) && csv[hlen] == '\n');
     /* 20 s at the default 10 Hz, both ends included: 201 rows. */
     int rows = 0;
     double last_t = -1;
@@ -121,13 +109,13 @@ static void test_same_seed_same_bytes(void **state)
     cli_fresh_dir("seed_b", b, sizeof b);
     cli_fresh_dir("seed_c", c, sizeof c);
     cli_result r = run_short(a, "sim.duration_s=10", NULL);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     cli_result_free(&r);
     r = run_short(b, "sim.duration_s=10", NULL);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     cli_result_free(&r);
     r = run_short(c, "sim.duration_s=10", "sim.seed=2");
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     cli_result_free(&r);
     size_t la, lb, lc;
     char *csv_a = read_in(a, "timeseries.csv", &la), *csv_b = read_in(b, "timeseries.csv", &lb);
@@ -149,7 +137,7 @@ static void test_default_output_dir(void **state)
     snprintf(scene, sizeof scene, "%s/scenes/paper/turning_B.yaml", cwd);
     const char *args[] = {"run", scene, "--set", "sim.duration_s=1", "-q", NULL};
     cli_result r = cli_run(dir, args);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     cli_result_free(&r);
     snprintf(csv, sizeof csv, "%s/out/turning_B/timeseries.csv", dir);
     assert_true(cli_path_exists(csv));
@@ -166,7 +154,7 @@ static void test_replaces_old_outputs(void **state)
     fputs("old\n", f);
     fclose(f);
     cli_result r = run_short(dir, "sim.duration_s=1", NULL);
-    expect_status(&r, 0);
+    cli_expect_status(&r, 0);
     cli_result_free(&r);
     char *csv = read_in(dir, "timeseries.csv", NULL);
     assert_true(!strncmp(csv, "t_s,", 4));
