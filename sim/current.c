@@ -11,7 +11,7 @@ gs_current_desc gs_current_desc_resolve(const gs_current_desc *d)
     return r;
 }
 
-void gs_current_velocity(const gs_current_desc *d, double z_m, double *vn, double *ve)
+double gs_current_speed(const gs_current_desc *d, double z_m)
 {
     double speed = d->speed_m_s;
     if (speed != 0.0 && d->profile == GS_CURRENT_POWER_LAW) {
@@ -19,6 +19,12 @@ void gs_current_velocity(const gs_current_desc *d, double z_m, double *vn, doubl
         if (h <= 0.0) speed = 0.0;
         else if (h < d->water_depth_m) speed *= gs_pow(h / d->water_depth_m, d->exponent);
     }
+    return speed;
+}
+
+void gs_current_velocity(const gs_current_desc *d, double z_m, double *vn, double *ve)
+{
+    double speed = gs_current_speed(d, z_m);
     double s, c;
     gs_sincos(d->direction_rad, &s, &c);
     *vn = speed * c;

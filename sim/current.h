@@ -18,6 +18,8 @@ typedef struct gs_current_desc {
 } gs_current_desc;
 
 gs_current_desc gs_current_desc_resolve(const gs_current_desc *d);
+/* Speed (m/s) of the current at depth z_m (>= 0). */
+double gs_current_speed(const gs_current_desc *d, double z_m);
 /* NED velocity (north, east) of the current at depth z_m (>= 0). */
 void gs_current_velocity(const gs_current_desc *d, double z_m, double *vn_m_s, double *ve_m_s);
 

@@ -6,6 +6,7 @@
 
 #include "body.h"
 #include "constants.h"
+#include "detmath.h"
 #include "float_waves.h"
 #include "foil.h"
 #include "rudder.h"
@@ -17,6 +18,7 @@ int gs_model_make(gs_model *m, const gs_sim_desc *desc, const gs_wave_field *wf,
     memset(m, 0, sizeof *m);
     m->desc = desc;
     m->wf = wf;
+    gs_sincos(desc->current.direction_rad, &m->current_sin, &m->current_cos);
     size_t n = (size_t)(wf->n > 0 ? wf->n : 1);
     m->cos_phi = calloc(n, sizeof(double));
     m->sin_phi = calloc(n, sizeof(double));
@@ -68,9 +70,8 @@ static void add_ned_force(gs_heading h, const double f_ned[3], double tau[4])
 /* The current at depth z in the body's axes. */
 static void current_in_body(const gs_model *m, gs_heading h, double z, double *uc, double *vc)
 {
-    double cn, ce;
-    gs_current_velocity(&m->desc->current, z, &cn, &ce);
-    gs_ned_to_body(h, cn, ce, uc, vc);
+    double speed = gs_current_speed(&m->desc->current, z);
+    gs_ned_to_body(h, speed * m->current_cos, speed * m->current_sin, uc, vc);
 }
 
 /* All eight state rates of one body from its loads. */
