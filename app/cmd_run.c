@@ -25,7 +25,8 @@ static const gs_cli_desc RUN_CLI = {
     .details = "Nothing is written when the scene is invalid. Outputs are written to temporary\n"
                "names and renamed when complete, so an existing timeseries.csv is either the\n"
                "old or the new one. A run that diverges prints the time and the quantity,\n"
-               "writes the rows it has as DIR/timeseries.partial.csv (no summary.json) and\n"
+               "writes the rows it has as DIR/timeseries.partial.csv (no summary.json; an\n"
+               "earlier run's files in DIR are removed, so DIR always holds one run) and\n"
                "exits 1. Same scene and seed: identical bytes.",
 };
 

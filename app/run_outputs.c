@@ -36,6 +36,9 @@ int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *r
         unlink(csv.path);  /* a CSV without its summary would look like a finished run */
         goto fail;
     }
+    /* a folder holds one run: an earlier diverged run's rows go */
+    snprintf(path, sizeof path, "%s/timeseries.partial.csv", dir);
+    unlink(path);
     return 0;
 fail:
     gs_atomic_abort(&csv);
@@ -50,6 +53,13 @@ void gs_run_outputs_write_partial(const char *dir, const gs_record *rec, int qui
     snprintf(path, sizeof path, "%s/timeseries.partial.csv", dir);
     gs_atomic_file af;
     gs_error err;
+    /* a folder holds one run: an earlier finished run's files go, so that
+     * nothing here looks like the result of this one */
+    char old[1100];
+    snprintf(old, sizeof old, "%s/timeseries.csv", dir);
+    unlink(old);
+    snprintf(old, sizeof old, "%s/summary.json", dir);
+    unlink(old);
     if (gs_atomic_open(&af, path, &err)) return;
     if (gs_output_csv_write(af.f, rec) || gs_atomic_commit(&af, &err)) {
         gs_atomic_abort(&af);

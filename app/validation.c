@@ -197,7 +197,7 @@ static void write_table6(const gs_validation *v, FILE *f)
 {
     fprintf(f, "### Table 6: turning motion of the SG (rudder +20° for 0–100 s, −50° for 100–200 s)\n\n"
                "Yaw rate in rad/s (the paper's column header says deg/s; see docs/model.md). "
-               "Ours: mean ± spread over %d seeds; paper in brackets.\n\n", v->seeds);
+               "Ours: mean ± spread over %d seed%s; paper in brackets.\n\n", v->seeds, v->seeds == 1 ? "" : "s");
     fprintf(f, "| cond. | rudder | u mean (m/s) | u std | r mean (rad/s) | r std | v mean (m/s) | v std | radius u/r (m) |\n"
                "|---|---|---|---|---|---|---|---|---|\n");
     for (int c = 0; c < GS_VAL_CONDITIONS; c++)

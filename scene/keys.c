@@ -169,7 +169,7 @@ int gs_key_range(const gs_ynode *n, const char *key, double v, double min, doubl
     int lo_bad = (flags & GS_KEY_MIN_OPEN) ? v <= min : v < min;
     int hi_bad = (flags & GS_KEY_MAX_OPEN) ? v >= max : v > max;
     if (lo_bad || hi_bad)
-        return gs_key_error(err, n, key, "must be in %c%g, %g%c, got %g",
+        return gs_key_error(err, n, key, "must be in %c%g, %g%c, got %.10g",
                             (flags & GS_KEY_MIN_OPEN) ? '(' : '[', min, max,
                             (flags & GS_KEY_MAX_OPEN) ? ')' : ']', v);
     return 0;
@@ -205,7 +205,7 @@ static int parse_schedule(const gs_ynode *n, const char *key, gs_control_desc *c
         double t = 0, deg = 0;
         if (gs_key_number(e->items[0], ekey, &t, err) || gs_key_number(e->items[1], ekey, &deg, err))
             return -1;
-        if (t < 0) return gs_key_error(err, e, ekey, "time must be >= 0, got %g", t);
+        if (t < 0) return gs_key_error(err, e, ekey, "time must be >= 0, got %.10g", t);
         if (i > 0 && t <= c->schedule[i - 1].t_s)
             return gs_key_error(err, e, ekey, "times must increase (%g after %g)", t, c->schedule[i - 1].t_s);
         if (gs_key_range(e, ekey, deg, -90, 90, 0, err)) return -1;

@@ -181,7 +181,7 @@ static int check_render(const gs_scene *sc, const gs_ynode *root, gs_error *err)
     const gs_ynode *fps = gs_ytree_find(root, "render.fps");
     if (fps && r->fps != floor(r->fps))
         return gs_key_error(err, fps, "render.fps",
-                            "must be a whole number of frames per second (the video's frame rate), got %g",
+                            "must be a whole number of frames per second (the video's frame rate), got %.10g",
                             r->fps);
     const gs_ynode *start = gs_ytree_find(root, "render.start_s");
     const gs_ynode *end = gs_ytree_find(root, "render.end_s");

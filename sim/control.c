@@ -52,7 +52,7 @@ int gs_control_desc_check(const gs_control_desc *d, gs_error *err)
     };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         if (!isfinite(f[i].v) || f[i].v < f[i].lo || f[i].v > f[i].hi)
-            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, f[i].key, "must be in [%g, %g], got %g",
+            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, f[i].key, "must be in [%g, %g], got %.10g",
                                 f[i].lo, f[i].hi, f[i].v);
     return 0;
 }

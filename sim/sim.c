@@ -27,6 +27,24 @@ static int vehicle_is_zero(const gs_vehicle *v)
     return v->sf.body.mass_kg == 0.0 && v->sg.body.mass_kg == 0.0;
 }
 
+/* The stiffest mode is the umbilical's axial spring between the two bodies:
+ * omega = sqrt(k (1/m1 + 1/m2)) with each body's mass plus added mass along
+ * the lightest axis. RK4 is stable only for omega dt below about 2.8 (physics
+ * notes (f)); past it a run blows up within a second, so say so up front. */
+static int check_step_stability(const gs_sim_desc *d, gs_error *err)
+{
+    const gs_body_params *f = &d->vehicle.sf.body, *g = &d->vehicle.sg.body;
+    double mf = f->mass_kg + fmin(f->added_mass_surge_kg, fmin(f->added_mass_sway_kg, f->added_mass_heave_kg));
+    double mg = g->mass_kg + fmin(g->added_mass_surge_kg, fmin(g->added_mass_sway_kg, g->added_mass_heave_kg));
+    double omega = sqrt(d->vehicle.umbilical.stiffness_n_m * (1.0 / mf + 1.0 / mg));
+    const double limit = 2.8;
+    if (omega * d->dt_s <= limit) return 0;
+    return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.dt_s",
+                        "%g s is too long a step for the umbilical's axial mode (%.0f rad/s): RK4 needs "
+                        "omega dt < %.1f, i.e. sim.dt_s < %.4f s (or a softer umbilical.stiffness_n_m)",
+                        d->dt_s, omega, limit, limit / omega);
+}
+
 gs_sim_desc gs_sim_desc_resolve(const gs_sim_desc *in)
 {
     gs_sim_desc d = *in;
@@ -43,30 +61,30 @@ gs_sim_desc gs_sim_desc_resolve(const gs_sim_desc *in)
 int gs_sim_desc_check(const gs_sim_desc *d, gs_error *err)
 {
     if (!isfinite(d->duration_s) || d->duration_s <= 0.0 || d->duration_s > 1e6)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.duration_s", "must be in (0, 1e6] s, got %g", d->duration_s);
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.duration_s", "must be in (0, 1e6] s, got %.10g", d->duration_s);
     if (!isfinite(d->dt_s) || d->dt_s <= 0.0 || d->dt_s > 0.1)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.dt_s", "must be in (0, 0.1] s, got %g", d->dt_s);
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.dt_s", "must be in (0, 0.1] s, got %.10g", d->dt_s);
     double k = d->output_period_s / d->dt_s;
     if (!isfinite(k) || k < 1.0 - 1e-9 || fabs(k - floor(k + 0.5)) > 1e-6)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.output_period_s",
-                            "must be a whole multiple of sim.dt_s (%g s), got %g", d->dt_s, d->output_period_s);
+                            "must be a whole multiple of sim.dt_s (%g s), got %.10g", d->dt_s, d->output_period_s);
     if (!isfinite(d->initial_heading_rad))
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.initial_heading_deg", "must be finite");
     if (!isfinite(d->current.speed_m_s) || d->current.speed_m_s < 0.0 || d->current.speed_m_s > 5.0)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "current.speed_m_s", "must be in [0, 5] m/s, got %g",
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "current.speed_m_s", "must be in [0, 5] m/s, got %.10g",
                             d->current.speed_m_s);
     if (!isfinite(d->current.direction_rad))
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "current.direction_deg", "must be finite");
     double depth_needed = d->vehicle.umbilical.length_m + 1.0;
     if (!isfinite(d->current.water_depth_m) || d->current.water_depth_m < depth_needed)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "current.water_depth_m",
-                            "must exceed the umbilical length + 1 m (%g m), got %g", depth_needed,
+                            "must exceed the umbilical length + 1 m (%g m), got %.10g", depth_needed,
                             d->current.water_depth_m);
     if (!isfinite(d->current.exponent) || d->current.exponent <= 0.0 || d->current.exponent > 1.0)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "current.exponent", "must be in (0, 1], got %g",
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "current.exponent", "must be in (0, 1], got %.10g",
                             d->current.exponent);
     if (gs_vehicle_check(&d->vehicle, err) || gs_control_desc_check(&d->control, err)) return -1;
-    return 0;
+    return check_step_stability(d, err);
 }
 
 gs_sim *gs_sim_make(const gs_sim_desc *in, gs_error *err)

@@ -100,7 +100,7 @@ static int check_fields(const field_check *f, size_t n, const char *prefix, gs_e
         if (!isfinite(f[i].value) || f[i].value < f[i].lo || f[i].value > f[i].hi) {
             char key[128];
             snprintf(key, sizeof key, "vehicle.%s%s", prefix, f[i].key);
-            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, key, "must be in [%g, %g], got %g",
+            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, key, "must be in [%g, %g], got %.10g",
                                 f[i].lo, f[i].hi, f[i].value);
         }
     return 0;
@@ -135,7 +135,7 @@ int gs_vehicle_check(const gs_vehicle *v, gs_error *err)
         {"float.heave_damping_n_s_m", v->sf.heave_damping_n_s_m, 0, 1e7},
         {"glider.wet_weight_n", v->sg.wet_weight_n, 0, 1e6},
         {"glider.foil_area_m2", v->sg.foil_area_m2, 0, 100},
-        {"glider.foil_stop_deg", v->sg.foil_stop_rad / GS_DEG, 0, 89},
+        {"glider.foil_stop_deg", v->sg.foil_stop_rad / GS_DEG, 0, 90},
         {"glider.rudder_area_m2", v->sg.rudder_area_m2, 0, 100},
         {"glider.rudder_arm_m", v->sg.rudder_arm_m, 0, 100},
         {"glider.rudder_lift_slope_per_rad", v->sg.rudder_lift_slope_per_rad, 0, 100},

@@ -36,21 +36,21 @@ gs_sea_desc gs_sea_desc_resolve(const gs_sea_desc *d)
 static int check_desc(const gs_sea_desc *d, gs_error *err)
 {
     if (!isfinite(d->hs_m) || d->hs_m < 0.0 || d->hs_m > 20.0)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.hs_m", "must be in [0, 20] m, got %g", d->hs_m);
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.hs_m", "must be in [0, 20] m, got %.10g", d->hs_m);
     if (!isfinite(d->peak_frequency_rad_s) || d->peak_frequency_rad_s <= 0.05 || d->peak_frequency_rad_s > 10.0)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.peak_frequency_rad_s",
-                            "must be in (0.05, 10] rad/s, got %g", d->peak_frequency_rad_s);
+                            "must be in (0.05, 10] rad/s, got %.10g", d->peak_frequency_rad_s);
     if (!isfinite(d->gamma) || d->gamma < 1.0 || d->gamma > 10.0)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.gamma", "must be in [1, 10], got %g", d->gamma);
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.gamma", "must be in [1, 10], got %.10g", d->gamma);
     if (d->components < 1 || d->components > 4096)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.components", "must be 1..4096, got %d", d->components);
     if (!isfinite(d->omega_max_rad_s) || d->omega_max_rad_s <= d->peak_frequency_rad_s)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.omega_max_rad_s",
-                            "must exceed the peak frequency, got %g", d->omega_max_rad_s);
+                            "must exceed the peak frequency, got %.10g", d->omega_max_rad_s);
     if (!isfinite(d->direction_rad))
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.direction_deg", "must be finite");
     if (!isfinite(d->spreading_s) || d->spreading_s < 0.0 || d->spreading_s > 1000.0)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.spreading_s", "must be in [0, 1000], got %g", d->spreading_s);
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.spreading_s", "must be in [0, 1000], got %.10g", d->spreading_s);
     return 0;
 }
 

@@ -71,14 +71,23 @@ static void test_bad_scene_creates_nothing(void **state)
     assert_false(cli_path_exists(out));
 }
 
+static const char *partial_path(const char *dir)
+{
+    static char path[1200];
+    snprintf(path, sizeof path, "%s/timeseries.partial.csv", dir);
+    return path;
+}
+
 static void test_divergence_writes_nothing(void **state)
 {
     (void)state;
     char dir[1024];
     cli_fresh_dir("diverge", dir, sizeof dir);
-    /* The umbilical spring (5e5 N/m on ~100 kg, omega ~ 70 rad/s) puts
-     * omega*dt = 7 at dt = 0.1 s, beyond RK4's stability limit of ~2.8. */
-    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=5", "--set", "sim.dt_s=0.1",
+    /* Foils a thousand times too much area make the glider's heave damping a
+     * mode far too stiff for the 0.01 s step (the cable's own mode is checked
+     * before the run; see test_too_long_step_is_refused). */
+    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=5",
+                          "--set", "vehicle.glider.foil_area_m2=10", "--set", "vehicle.glider.foil_count=100",
                           "-o", dir, "-q", NULL};
     cli_result r = cli_run(NULL, args);
     cli_expect_status(&r, 1);
@@ -89,6 +98,33 @@ static void test_divergence_writes_nothing(void **state)
     char *partial = read_in(dir, "timeseries.partial.csv", NULL);
     assert_true(!strncmp(partial, CLI_CSV_HEADER, strlen(CLI_CSV_HEADER)));
     free(partial);
+    /* A later good run into the same folder leaves one run there, not two. */
+    const char *good[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=2", "-o", dir, "-q", NULL};
+    r = cli_run(NULL, good);
+    cli_expect_status(&r, 0);
+    cli_result_free(&r);
+    assert_int_equal(cli_dir_count(dir), 2);
+    assert_false(cli_path_exists(partial_path(dir)));
+    /* and a diverged run after it removes the finished files it would contradict */
+    r = cli_run(NULL, args);
+    cli_expect_status(&r, 1);
+    cli_result_free(&r);
+    assert_int_equal(cli_dir_count(dir), 1);
+}
+
+/* A step too long for the umbilical is refused before anything runs. */
+static void test_too_long_step_is_refused(void **state)
+{
+    (void)state;
+    char dir[1024];
+    cli_fresh_dir("long_step", dir, sizeof dir);
+    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.dt_s=0.1", "-o", dir, "-q", NULL};
+    cli_result r = cli_run(NULL, args);
+    cli_expect_status(&r, 2);
+    expect_stderr(&r, "sim.dt_s");
+    expect_stderr(&r, "too long a step");
+    cli_result_free(&r);
+    assert_true(cli_dir_count(dir) <= 0);
 }
 
 /* An output folder that cannot be made is bad input (exit 2), found before
@@ -140,6 +176,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_scene_creates_nothing),
         cmocka_unit_test(test_divergence_writes_nothing),
+        cmocka_unit_test(test_too_long_step_is_refused),
         cmocka_unit_test(test_unwritable_output_is_bad_input),
         cmocka_unit_test(test_version_and_help),
     };

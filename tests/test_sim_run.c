@@ -52,13 +52,30 @@ static void test_deterministic(void **state)
     gs_record_free(&c);
 }
 
+static void test_too_long_step_is_refused(void **state)
+{
+    (void)state;
+    gs_sim_desc d = turning(1);
+    d.dt_s = 0.05;                      /* omega dt = 138 rad/s x 0.05 s = 6.9 > 2.8 */
+    gs_error err;
+    assert_null(gs_sim_make(&d, &err));
+    assert_string_equal(err.key, "sim.dt_s");
+    assert_non_null(strstr(err.message, "sim.dt_s < 0.02"));
+    d.dt_s = 0.02;                      /* 2.77: allowed */
+    gs_sim *s = gs_sim_make(&d, &err);
+    assert_non_null(s);
+    gs_sim_free(s);
+}
+
 static void test_blow_up_is_reported(void **state)
 {
     (void)state;
     gs_sim_desc d = turning(1);
-    d.dt_s = 0.1;                       /* with a 100x stiffer cable, omega dt >> 2.8 */
+    /* foils a thousand times too large: their heave damping (~rho A |v|) is
+     * a stiff mode the step cannot resolve, though the cable's is fine */
     d.vehicle = gs_vehicle_paper();
-    d.vehicle.umbilical.stiffness_n_m = 5e7;
+    d.vehicle.sg.foil_area_m2 = 100.0;
+    d.vehicle.sg.foil_count = 100;
     gs_error err = {0};
     int rc;
     gs_record r = run(&d, &rc, &err);
@@ -96,6 +113,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_too_long_step_is_refused),
         cmocka_unit_test(test_blow_up_is_reported),
         cmocka_unit_test(test_bad_desc),
     };
