@@ -65,7 +65,7 @@ static void golden_usage(FILE *f)
             "  --mutate KIND          draw something else on purpose, to prove the check fails:\n"
             "                         hide-umbilical | move-float | water-shift | frame-later\n"
             "  --move-cm CM           distance for move-float (default 5)\n"
-            "  --quiet                print failures and the summary only\n"
+            "  -q, --quiet            print failures and the summary only\n"
             "exit status: 0 all frames match, 1 a frame differs, 2 bad input or missing baseline\n");
 }
 
@@ -237,7 +237,7 @@ static int parse_flag(golden_opts *o, const char *opt)
     int *flag = !strcmp(opt, "--update")     ? &o->update
                 : !strcmp(opt, "--tolerant") ? &o->force_tolerant
                 : !strcmp(opt, "--exact")    ? &o->require_exact
-                : !strcmp(opt, "--quiet")    ? &o->quiet
+                : !strcmp(opt, "--quiet") || !strcmp(opt, "-q") ? &o->quiet
                                              : NULL;
     if (flag) *flag = 1;
     return flag != NULL;
@@ -269,6 +269,9 @@ static int parse_golden_args(int argc, char **argv, golden_opts *o)
                 return -1;
             }
             if (parse_valued(o, a, argv[++i])) return -1;
+        } else if (a[0] == '-') {
+            fprintf(stderr, "glidesim golden: unknown option '%s' (see glidesim golden --help)\n", a);
+            return -1;
         } else if (o->ncases < GOLDEN_MAX_CASES) {
             o->cases[o->ncases++] = a;
         }
