@@ -55,7 +55,7 @@ int gs_cmd_validate(int argc, char **argv)
     }
     gs_progress_desc pd = {.label = "validate", .unit = "runs", .total = (double)seeds * 9, .quiet = cli.quiet};
     gs_progress pr = gs_progress_make(&pd);
-    static gs_validation v;
+    gs_validation v;
     gs_error err = {0};
     rc = gs_validation_run(&v, scenes ? scenes : default_scene_dir(), (int)seeds, on_progress, &pr, &err);
     gs_progress_finish(&pr, rc == 0);

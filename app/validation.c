@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../scene/scene.h"
@@ -140,48 +141,57 @@ static void finish(gs_validation *v, const all_acc *a)
     }
 }
 
+/* Runs one seed of every paper scene into a; counts the runs in *done. */
+static int run_seed(const char *scene_dir, int s, all_acc *a, gs_val_progress_fn progress, void *user,
+                    int *done, int total, gs_error *err)
+{
+    gs_metrics m;
+    gs_record rec;
+    char name[64];
+    if (progress) progress(user, *done, total, "longitudinal_A");
+    if (run_one(scene_dir, "longitudinal_A", s, &m, &rec, err)) return -1;
+    push(&a->lon_u, m.sg_speed_mean_m_s);
+    push(&a->lon_slack, m.slack_fraction);
+    gs_record_free(&rec);
+    ++*done;
+    for (int c = 0; c < GS_VAL_CONDITIONS; c++) {
+        snprintf(name, sizeof name, "turning_%c", COND[c]);
+        if (progress) progress(user, *done, total, name);
+        if (run_one(scene_dir, name, s, &m, &rec, err)) return -1;
+        add_turning(a, c, &m, &rec);
+        gs_record_free(&rec);
+        ++*done;
+        snprintf(name, sizeof name, "heading_%c", COND[c]);
+        if (progress) progress(user, *done, total, name);
+        if (run_one(scene_dir, name, s, &m, &rec, err)) return -1;
+        push(&a->sf_mae[c], m.sf_mae_rad / GS_DEG);
+        push(&a->sg_mae[c], m.sg_mae_rad / GS_DEG);
+        push(&a->mv[c], m.rudder_mv_rad / GS_DEG);
+        push(&a->sf_set[c], m.sf_mae_settled_rad / GS_DEG);
+        push(&a->sg_set[c], m.sg_mae_settled_rad / GS_DEG);
+        gs_record_free(&rec);
+        ++*done;
+    }
+    return 0;
+}
+
 int gs_validation_run(gs_validation *v, const char *scene_dir, int seeds, gs_val_progress_fn progress,
                       void *user, gs_error *err)
 {
     memset(v, 0, sizeof *v);
     if (seeds < 1 || seeds > GS_VAL_SEEDS_MAX)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "--seeds", "must be 1..%d", GS_VAL_SEEDS_MAX);
-    static all_acc a;
-    memset(&a, 0, sizeof a);
+    all_acc *a = calloc(1, sizeof *a);   /* ~50 KB of per-seed values */
+    if (!a) return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
     v->seeds = seeds;
-    int total = seeds * (1 + 2 * GS_VAL_CONDITIONS), done = 0;
-    for (int s = 1; s <= seeds; s++) {
-        gs_metrics m;
-        gs_record rec;
-        char name[64];
-        if (progress) progress(user, done, total, "longitudinal_A");
-        if (run_one(scene_dir, "longitudinal_A", s, &m, &rec, err)) return -1;
-        push(&a.lon_u, m.sg_speed_mean_m_s);
-        push(&a.lon_slack, m.slack_fraction);
-        gs_record_free(&rec);
-        done++;
-        for (int c = 0; c < GS_VAL_CONDITIONS; c++) {
-            snprintf(name, sizeof name, "turning_%c", COND[c]);
-            if (progress) progress(user, done, total, name);
-            if (run_one(scene_dir, name, s, &m, &rec, err)) return -1;
-            add_turning(&a, c, &m, &rec);
-            gs_record_free(&rec);
-            done++;
-            snprintf(name, sizeof name, "heading_%c", COND[c]);
-            if (progress) progress(user, done, total, name);
-            if (run_one(scene_dir, name, s, &m, &rec, err)) return -1;
-            push(&a.sf_mae[c], m.sf_mae_rad / GS_DEG);
-            push(&a.sg_mae[c], m.sg_mae_rad / GS_DEG);
-            push(&a.mv[c], m.rudder_mv_rad / GS_DEG);
-            push(&a.sf_set[c], m.sf_mae_settled_rad / GS_DEG);
-            push(&a.sg_set[c], m.sg_mae_settled_rad / GS_DEG);
-            gs_record_free(&rec);
-            done++;
-        }
+    int total = seeds * (1 + 2 * GS_VAL_CONDITIONS), done = 0, rc = 0;
+    for (int s = 1; s <= seeds && !rc; s++) rc = run_seed(scene_dir, s, a, progress, user, &done, total, err);
+    if (!rc) {
+        if (progress) progress(user, done, total, "done");
+        finish(v, a);
     }
-    if (progress) progress(user, done, total, "done");
-    finish(v, &a);
-    return 0;
+    free(a);
+    return rc;
 }
 
 static void cell(FILE *f, gs_val_stat s, const char *fmt)

@@ -93,7 +93,8 @@ static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_u
     const gs_float_params *p = &m->desc->vehicle.sf;
     double tau[4] = {0};
     float_wave_loads(m, t, sf, tau);
-    tau[2] -= GS_RHO_KG_M3 * GS_G_M_S2 * p->waterplane_area_m2 * (sf->down_m - m->sf_rest_down_m);
+    /* down_m is measured from the unloaded floating position (docs/model.md 2) */
+    tau[2] -= GS_RHO_KG_M3 * GS_G_M_S2 * p->waterplane_area_m2 * sf->down_m;
     tau[2] -= p->heave_damping_n_s_m * sf->w_m_s;
     gs_heading h = gs_heading_make(sf->heading_rad);
     add_ned_force(h, uf->f_sf_ned, tau);
@@ -160,7 +161,7 @@ void gs_model_initial_state(const gs_model *m, double heading, double *y)
     const gs_vehicle *v = &m->desc->vehicle;
     double hang = v->sg.wet_weight_n + v->umbilical.wet_weight_n_m * v->umbilical.length_m;
     /* the float sinks by the glider's hanging weight over rho g A_wp */
-    double sf_down = m->sf_rest_down_m + hang / (GS_RHO_KG_M3 * GS_G_M_S2 * v->sf.waterplane_area_m2);
+    double sf_down = hang / (GS_RHO_KG_M3 * GS_G_M_S2 * v->sf.waterplane_area_m2);
     double stretch = hang / v->umbilical.stiffness_n_m;
     gs_body_state sf = {0}, sg = {0};
     sf.down_m = sf_down;

@@ -21,7 +21,6 @@ typedef struct gs_model {
     gs_drift drift;
     gs_umbilical umbilical;
     double rudder_rad;          /* input, held over the step */
-    double sf_rest_down_m;      /* the float's unloaded floating position (0) */
     double current_cos, current_sin; /* of the current's direction, once per run */
     gs_wave_phasor phasor;      /* the components' phasors near the float */
     double *cos_phi, *sin_phi;  /* scratch, wf->n */

@@ -16,15 +16,7 @@
 #include "compare.h"
 #include "test_imgcheck_synth.h"
 
-static const char *tmp_path(const char *name)
-{
-    static char buf[4][1024];
-    static int k;
-    mkdir(GS_TEST_BINARY_DIR "/imgcheck-tmp", 0777);
-    char *p = buf[k++ % 4];
-    snprintf(p, 1024, GS_TEST_BINARY_DIR "/imgcheck-tmp/compare-%s", name);
-    return p;
-}
+static const char *tmp_path(const char *name) { return synth_tmp_path("compare", name); }
 
 /* cmocka 1.1 has no assert_double_equal */
 #define assert_near(a, b, eps) assert_true(fabs((double)(a) - (double)(b)) <= (eps))

@@ -7,9 +7,22 @@
 #define GS_TEST_IMGCHECK_SYNTH_H
 
 #include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include "image.h"
+
+/* <build>/imgcheck-tmp/<prefix>-<name>; four results may be held at once. */
+static inline const char *synth_tmp_path(const char *prefix, const char *name)
+{
+    static char buf[4][1024];
+    static int k;
+    mkdir(GS_TEST_BINARY_DIR "/imgcheck-tmp", 0777);
+    char *p = buf[k++ % 4];
+    snprintf(p, 1024, GS_TEST_BINARY_DIR "/imgcheck-tmp/%s-%s", prefix, name);
+    return p;
+}
 
 typedef struct synth_desc {
     int width, height;        /* 0 -> 320 x 180 */
