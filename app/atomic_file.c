@@ -12,8 +12,7 @@
 int gs_atomic_open(gs_atomic_file *af, const char *path, gs_error *err)
 {
     memset(af, 0, sizeof *af);
-    if (strlen(path) >= sizeof af->path)
-        return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "path too long");
+    if (strlen(path) >= sizeof af->path) return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "path too long");
     snprintf(af->path, sizeof af->path, "%s", path);
     snprintf(af->tmp_path, sizeof af->tmp_path, "%s.tmp-XXXXXX", path);
     int fd = mkstemp(af->tmp_path);
@@ -49,8 +48,7 @@ int gs_atomic_commit(gs_atomic_file *af, gs_error *err)
     if (bad) {
         unlink(af->tmp_path);
         af->tmp_path[0] = '\0';
-        return gs_error_set(err, GS_ERR_IO, af->path, 0, NULL, "cannot write: %s",
-                            e ? strerror(e) : "write error");
+        return gs_error_set(err, GS_ERR_IO, af->path, 0, NULL, "cannot write: %s", e ? strerror(e) : "write error");
     }
     af->tmp_path[0] = '\0';
     return 0;
@@ -67,8 +65,7 @@ void gs_atomic_abort(gs_atomic_file *af)
 int gs_make_dirs(const char *path, gs_error *err)
 {
     char buf[1024];
-    if (!path[0] || strlen(path) >= sizeof buf)
-        return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "bad folder name");
+    if (!path[0] || strlen(path) >= sizeof buf) return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "bad folder name");
     snprintf(buf, sizeof buf, "%s", path);
     for (char *p = buf + 1;; p++) {
         if (*p != '/' && *p != '\0') continue;

@@ -10,9 +10,9 @@
 #include "../sim/error.h"
 
 typedef struct gs_atomic_file {
-    FILE *f;                   /* write here */
-    char path[1024];           /* final name */
-    char tmp_path[1040];       /* "<path>.tmp-XXXXXX" */
+    FILE *f;             /* write here */
+    char path[1024];     /* final name */
+    char tmp_path[1040]; /* "<path>.tmp-XXXXXX" */
 } gs_atomic_file;
 
 /* Creates the temporary file. Returns 0 or -1 with err (kind GS_ERR_IO). */

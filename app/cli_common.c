@@ -16,15 +16,11 @@ void gs_cli_print_error(const gs_error *err)
     fprintf(stderr, "glidesim: %s\n", buf);
 }
 
-int gs_cli_exit_status(const gs_error *err)
-{
-    return err->kind == GS_ERR_INPUT ? 2 : 1;
-}
+int gs_cli_exit_status(const gs_error *err) { return err->kind == GS_ERR_INPUT ? 2 : 1; }
 
 void gs_cli_print_help(const gs_cli_desc *d)
 {
-    printf("usage: glidesim %s%s [options]\n\n%s\n\noptions:\n", d->command, d->no_scene ? "" : " SCENE",
-           d->summary);
+    printf("usage: glidesim %s%s [options]\n\n%s\n\noptions:\n", d->command, d->no_scene ? "" : " SCENE", d->summary);
     if (!d->no_output)
         printf("  -o, --output DIR        %s\n",
                d->output_help ? d->output_help : "output folder (default out/<scene name>; created with parents)");
@@ -108,9 +104,12 @@ static int parse_args(gs_cli *cli, const gs_cli_desc *d, int argc, char **argv)
         } else if (d->no_output && (!strcmp(a, "-o") || is_option(a, "--output"))) {
             return fail(d, "%s", "-o is not accepted: this command writes no files");
         } else if (d->no_set && is_option(a, "--set")) {
-            return fail(d, "%s", "--set is not accepted: this command runs the scenes as they are (copy and edit them, then use --scenes DIR)");
+            return fail(d, "%s",
+                        "--set is not accepted: this command runs the scenes as they are (copy and edit them, then use "
+                        "--scenes DIR)");
         } else if (!strcmp(a, "-o") || is_option(a, "--output")) {
-            const char *v = !strcmp(a, "-o") ? (i + 1 < argc ? argv[++i] : NULL) : option_value(argc, argv, &i, "--output");
+            const char *v =
+                !strcmp(a, "-o") ? (i + 1 < argc ? argv[++i] : NULL) : option_value(argc, argv, &i, "--output");
             if (!v || !v[0]) return fail(d, "%s needs a folder", a);
             cli->out_dir = v;
         } else if (is_option(a, "--set")) {
@@ -147,8 +146,10 @@ void gs_cli_free(gs_cli *cli)
 
 void gs_cli_output_dir(const gs_cli *cli, const char *scene_name, char *buf, size_t size)
 {
-    if (cli->out_dir) snprintf(buf, size, "%s", cli->out_dir);
-    else snprintf(buf, size, "out/%s", scene_name);
+    if (cli->out_dir)
+        snprintf(buf, size, "%s", cli->out_dir);
+    else
+        snprintf(buf, size, "out/%s", scene_name);
 }
 
 int gs_cli_load_scene(const gs_cli *cli, gs_scene *sc)

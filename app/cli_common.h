@@ -11,28 +11,28 @@
 
 /* A command's own option. Exactly one of value / flag is set. */
 typedef struct gs_cli_option {
-    const char *name;          /* "--frames" */
-    const char *arg;           /* "N" for an option with an argument, NULL for a flag */
+    const char *name; /* "--frames" */
+    const char *arg;  /* "N" for an option with an argument, NULL for a flag */
     const char *help;
-    const char **value;        /* receives the argument */
-    int *flag;                 /* set to 1 when given */
+    const char **value; /* receives the argument */
+    int *flag;          /* set to 1 when given */
 } gs_cli_option;
 
 typedef struct gs_cli_desc {
-    const char *command;       /* "run" */
-    const char *summary;       /* one line for --help */
-    const char *details;       /* paragraph after the options, or NULL */
-    const gs_cli_option *options;  /* extra options, NULL or ended by {NULL} */
-    int no_scene;              /* 1: the command takes no SCENE argument */
-    int no_output;             /* 1: no -o (the command writes no files) */
-    int no_set;                /* 1: no --set (the command runs scenes as they are) */
-    const char *output_help;   /* -o help text; NULL -> "output folder (default out/<scene name>...)" */
+    const char *command;          /* "run" */
+    const char *summary;          /* one line for --help */
+    const char *details;          /* paragraph after the options, or NULL */
+    const gs_cli_option *options; /* extra options, NULL or ended by {NULL} */
+    int no_scene;                 /* 1: the command takes no SCENE argument */
+    int no_output;                /* 1: no -o (the command writes no files) */
+    int no_set;                   /* 1: no --set (the command runs scenes as they are) */
+    const char *output_help;      /* -o help text; NULL -> "output folder (default out/<scene name>...)" */
 } gs_cli_desc;
 
 typedef struct gs_cli {
-    const char *scene_path;    /* NULL only with no_scene */
-    const char *out_dir;       /* NULL when -o was not given */
-    const char **sets;         /* the --set arguments, in order */
+    const char *scene_path; /* NULL only with no_scene */
+    const char *out_dir;    /* NULL when -o was not given */
+    const char **sets;      /* the --set arguments, in order */
     int nsets;
     int quiet;
 } gs_cli;

@@ -72,7 +72,8 @@ static int parse_option(compare_args *ca, const char *name, const char *v)
 {
     double x;
     long n;
-    if (!strcmp(name, "--diff")) ca->diff = v;
+    if (!strcmp(name, "--diff"))
+        ca->diff = v;
     else if (!strcmp(name, "--threshold")) {
         if (parse_double(name, v, 0, 1, &x)) return -1;
         ca->desc.threshold = x == 0 ? GS_COMPARE_ANY_CHANGE : x;
@@ -119,8 +120,10 @@ static int parse_args(int argc, char **argv, compare_args *ca)
             }
             if (parse_option(ca, name, v)) return -1;
         } else if (npos < 2) {
-            if (npos++ == 0) ca->a = s;
-            else ca->b = s;
+            if (npos++ == 0)
+                ca->a = s;
+            else
+                ca->b = s;
         } else {
             fprintf(stderr, "glidesim compare: unexpected argument '%s' (two images only)\n", s);
             return -1;
@@ -140,8 +143,8 @@ static void print_error(const gs_error *err)
     fprintf(stderr, "glidesim compare: %s\n", msg);
 }
 
-static void print_text(const compare_args *ca, const gs_compare_result *r, const char *ha,
-                       const char *hb, const char *why)
+static void print_text(const compare_args *ca, const gs_compare_result *r, const char *ha, const char *hb,
+                       const char *why)
 {
     char pa[17], pb[17];
     gs_phash_hex(r->phash_a, pa);
@@ -150,14 +153,13 @@ static void print_text(const compare_args *ca, const gs_compare_result *r, const
     printf("b: %s (%dx%d, " GS_EXACT_HASH_NAME ":%s)\n", ca->b, r->width, r->height, hb);
     printf("identical: %s\n", r->identical ? "yes" : "no");
     printf("changed_pixels: %ld (%.4f%%)\n", r->changed_pixels, 100.0 * r->changed_pixels / r->pixels);
-    printf("diff_pixels: %ld (%.4f%%) beyond threshold %g, %ld allowed\n", r->diff_pixels,
-           100.0 * r->diff_ratio, r->threshold, r->allowed_diff_pixels);
-    if (r->diff_pixels)
-        printf("diff_box: x %d..%d, y %d..%d\n", r->bbox_x0, r->bbox_x1, r->bbox_y0, r->bbox_y1);
-    printf("max_distance: %.6f at (%d,%d), largest channel change %d\n", r->max_distance, r->max_x,
-           r->max_y, r->max_channel_delta);
-    printf("phash_distance: %d (%d allowed; " GS_PHASH_NAME ":%s vs " GS_PHASH_NAME ":%s)\n",
-           r->phash_distance, r->allowed_phash_distance, pa, pb);
+    printf("diff_pixels: %ld (%.4f%%) beyond threshold %g, %ld allowed\n", r->diff_pixels, 100.0 * r->diff_ratio,
+           r->threshold, r->allowed_diff_pixels);
+    if (r->diff_pixels) printf("diff_box: x %d..%d, y %d..%d\n", r->bbox_x0, r->bbox_x1, r->bbox_y0, r->bbox_y1);
+    printf("max_distance: %.6f at (%d,%d), largest channel change %d\n", r->max_distance, r->max_x, r->max_y,
+           r->max_channel_delta);
+    printf("phash_distance: %d (%d allowed; " GS_PHASH_NAME ":%s vs " GS_PHASH_NAME ":%s)\n", r->phash_distance,
+           r->allowed_phash_distance, pa, pb);
     if (ca->diff) printf("diff_image: %s\n", ca->diff);
     printf("result: %s%s%s\n", r->pass ? "pass" : "FAIL", r->pass ? "" : ": ", why);
 }
@@ -167,15 +169,18 @@ static void json_string(const char *s)
     putchar('"');
     for (; *s; s++) {
         unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') printf("\\%c", c);
-        else if (c < 0x20) printf("\\u%04x", c);
-        else putchar(c);
+        if (c == '"' || c == '\\')
+            printf("\\%c", c);
+        else if (c < 0x20)
+            printf("\\u%04x", c);
+        else
+            putchar(c);
     }
     putchar('"');
 }
 
-static void print_json(const compare_args *ca, const gs_compare_result *r, const char *ha,
-                       const char *hb, const char *why)
+static void print_json(const compare_args *ca, const gs_compare_result *r, const char *ha, const char *hb,
+                       const char *why)
 {
     char pa[17], pb[17];
     gs_phash_hex(r->phash_a, pa);
@@ -190,11 +195,11 @@ static void print_json(const compare_args *ca, const gs_compare_result *r, const
     printf("  \"changed_pixels\": %ld, \"diff_pixels\": %ld, \"diff_ratio\": %.9g,\n", r->changed_pixels,
            r->diff_pixels, r->diff_ratio);
     printf("  \"diff_box\": [%d, %d, %d, %d],\n", r->bbox_x0, r->bbox_y0, r->bbox_x1, r->bbox_y1);
-    printf("  \"max_distance\": %.9g, \"max_at\": [%d, %d], \"max_channel_delta\": %d,\n", r->max_distance,
-           r->max_x, r->max_y, r->max_channel_delta);
+    printf("  \"max_distance\": %.9g, \"max_at\": [%d, %d], \"max_channel_delta\": %d,\n", r->max_distance, r->max_x,
+           r->max_y, r->max_channel_delta);
     printf("  \"phash_distance\": %d,\n", r->phash_distance);
-    printf("  \"limits\": {\"threshold\": %.9g, \"max_diff_pixels\": %ld, \"max_phash_distance\": %d},\n",
-           r->threshold, r->allowed_diff_pixels, r->allowed_phash_distance);
+    printf("  \"limits\": {\"threshold\": %.9g, \"max_diff_pixels\": %ld, \"max_phash_distance\": %d},\n", r->threshold,
+           r->allowed_diff_pixels, r->allowed_phash_distance);
     printf("  \"pass\": %s, \"reason\": ", r->pass ? "true" : "false");
     json_string(why);
     printf("\n}\n");
@@ -213,8 +218,8 @@ static int load_both(const compare_args *ca, gs_image *a, gs_image *b)
         return -1;
     }
     if (a->width != b->width || a->height != b->height) {
-        fprintf(stderr, "glidesim compare: %s is %dx%d but %s is %dx%d; sizes differ, nothing compared\n",
-                ca->a, a->width, a->height, ca->b, b->width, b->height);
+        fprintf(stderr, "glidesim compare: %s is %dx%d but %s is %dx%d; sizes differ, nothing compared\n", ca->a,
+                a->width, a->height, ca->b, b->width, b->height);
         gs_image_free(a);
         gs_image_free(b);
         return -1;
@@ -241,8 +246,10 @@ int gs_cmd_compare(int argc, char **argv)
         gs_exact_hash_hex(gs_image_exact_hash(&a), ha);
         gs_exact_hash_hex(gs_image_exact_hash(&b), hb);
         gs_compare_explain(&r, why, sizeof why);
-        if (ca.json) print_json(&ca, &r, ha, hb, why);
-        else print_text(&ca, &r, ha, hb, why);
+        if (ca.json)
+            print_json(&ca, &r, ha, hb, why);
+        else
+            print_text(&ca, &r, ha, hb, why);
     } else {
         print_error(&err);
     }

@@ -33,7 +33,7 @@ int gs_cmd_golden(int argc, char **argv)
 #include <unistd.h>
 
 #define GOLDEN_MAX_CASES 64
-#define GOLDEN_MAX_SETS 16
+#define GOLDEN_MAX_SETS  16
 
 typedef struct golden_opts {
     int update, force_tolerant, require_exact, quiet;
@@ -42,31 +42,30 @@ typedef struct golden_opts {
     double move_cm;
     const char *sets[GOLDEN_MAX_SETS];
     int nsets;
-    const char *cases[GOLDEN_MAX_CASES];  /* from the command line, or into found */
+    const char *cases[GOLDEN_MAX_CASES]; /* from the command line, or into found */
     int ncases;
-    char found[GOLDEN_MAX_CASES][256];    /* case names listed from dir */
+    char found[GOLDEN_MAX_CASES][256]; /* case names listed from dir */
 } golden_opts;
 
 static void golden_usage(FILE *f)
 {
-    fprintf(f,
-            "usage: glidesim golden [options] [CASE...]\n\n"
-            "Renders each case of the golden directory (a folder with scene.yaml) and checks the\n"
-            "frames against its baseline.json: exact hashes when the renderer identity matches,\n"
-            "otherwise a tolerant pixel comparison with the reference PNGs.\n\n"
-            "  --update               remake baseline.json and the reference PNGs (on purpose only)\n"
-            "  --dir DIR              golden directory (default tests/golden)\n"
-            "  --out DIR              where failing frames and diffs go (default golden-out)\n"
-            "  --backend osmesa|egl   override the scenes' backend\n"
-            "  --set key.path=value   override a scene key (repeatable)\n"
-            "  --tolerant             take the tolerant path even when the identity matches\n"
-            "  --exact                require exact hashes even when the identity differs\n"
-            "                         (determinism checks: another backend or thread count)\n"
-            "  --mutate KIND          draw something else on purpose, to prove the check fails:\n"
-            "                         hide-umbilical | move-float | water-shift | frame-later\n"
-            "  --move-cm CM           distance for move-float (default 5)\n"
-            "  -q, --quiet            print failures and the summary only\n"
-            "exit status: 0 all frames match, 1 a frame differs, 2 bad input or missing baseline\n");
+    fprintf(f, "usage: glidesim golden [options] [CASE...]\n\n"
+               "Renders each case of the golden directory (a folder with scene.yaml) and checks the\n"
+               "frames against its baseline.json: exact hashes when the renderer identity matches,\n"
+               "otherwise a tolerant pixel comparison with the reference PNGs.\n\n"
+               "  --update               remake baseline.json and the reference PNGs (on purpose only)\n"
+               "  --dir DIR              golden directory (default tests/golden)\n"
+               "  --out DIR              where failing frames and diffs go (default golden-out)\n"
+               "  --backend osmesa|egl   override the scenes' backend\n"
+               "  --set key.path=value   override a scene key (repeatable)\n"
+               "  --tolerant             take the tolerant path even when the identity matches\n"
+               "  --exact                require exact hashes even when the identity differs\n"
+               "                         (determinism checks: another backend or thread count)\n"
+               "  --mutate KIND          draw something else on purpose, to prove the check fails:\n"
+               "                         hide-umbilical | move-float | water-shift | frame-later\n"
+               "  --move-cm CM           distance for move-float (default 5)\n"
+               "  -q, --quiet            print failures and the summary only\n"
+               "exit status: 0 all frames match, 1 a frame differs, 2 bad input or missing baseline\n");
 }
 
 /* ---- update and check ---- */
@@ -76,8 +75,12 @@ static int render_case(const char *name, const golden_opts *o, gs_golden_frames 
 {
     char scene[1200];
     gs_golden_case_path(scene, sizeof scene, o->dir, name, "scene.yaml");
-    gs_golden_case_desc d = {.scene_path = scene, .sets = o->sets, .nsets = o->nsets, .backend = o->backend,
-                             .mutation = o->mutation, .move_cm = o->move_cm};
+    gs_golden_case_desc d = {.scene_path = scene,
+                             .sets = o->sets,
+                             .nsets = o->nsets,
+                             .backend = o->backend,
+                             .mutation = o->mutation,
+                             .move_cm = o->move_cm};
     gs_error err = {0};
     if (gs_golden_case_render(f, &d, &err) == 0) return 0;
     gs_golden_print_error(&err);
@@ -129,8 +132,7 @@ static const char *path_reason(const golden_opts *o, int same)
 }
 
 /* Prints which path is taken and why; 1 for the exact path. */
-static int choose_path(const char *name, const golden_opts *o, const gs_golden_baseline *b,
-                       const gs_golden_frames *f)
+static int choose_path(const char *name, const golden_opts *o, const gs_golden_baseline *b, const gs_golden_frames *f)
 {
     int same = gs_golden_identity_equal(&f->id, &b->id);
     int exact = o->require_exact || (same && !o->force_tolerant);
@@ -154,7 +156,8 @@ static int case_check(const char *name, const golden_opts *o)
     printf("golden %s: %s\n", name, rc ? "FAIL" : "pass");
     if (rc == 1 && !o->mutation)
         printf("  if the change is intended, look at the frames, then: glidesim golden --update --dir %s %s\n"
-               "  and commit %s/%s with the change that explains it\n", o->dir, name, o->dir, name);
+               "  and commit %s/%s with the change that explains it\n",
+               o->dir, name, o->dir, name);
     return rc;
 }
 
@@ -192,7 +195,8 @@ static int list_cases(golden_opts *o)
 static int parse_mutation(const char *s, gs_golden_mutation *m)
 {
     if (gs_golden_mutation_parse(s, m) == 0) return 0;
-    fprintf(stderr, "glidesim golden: --mutate: unknown '%s' (hide-umbilical, move-float, water-shift, frame-later)\n", s);
+    fprintf(stderr, "glidesim golden: --mutate: unknown '%s' (hide-umbilical, move-float, water-shift, frame-later)\n",
+            s);
     return -1;
 }
 
@@ -218,12 +222,18 @@ static int add_set(golden_opts *o, const char *v)
 /* Options that take a value; -1 on error. */
 static int parse_valued(golden_opts *o, const char *opt, const char *v)
 {
-    if (!strcmp(opt, "--dir")) o->dir = v;
-    else if (!strcmp(opt, "--out")) o->out = v;
-    else if (!strcmp(opt, "--backend")) o->backend = v;
-    else if (!strcmp(opt, "--mutate")) return parse_mutation(v, &o->mutation);
-    else if (!strcmp(opt, "--set")) return add_set(o, v);
-    else if (!strcmp(opt, "--move-cm")) return parse_move_cm(v, &o->move_cm);
+    if (!strcmp(opt, "--dir"))
+        o->dir = v;
+    else if (!strcmp(opt, "--out"))
+        o->out = v;
+    else if (!strcmp(opt, "--backend"))
+        o->backend = v;
+    else if (!strcmp(opt, "--mutate"))
+        return parse_mutation(v, &o->mutation);
+    else if (!strcmp(opt, "--set"))
+        return add_set(o, v);
+    else if (!strcmp(opt, "--move-cm"))
+        return parse_move_cm(v, &o->move_cm);
     else {
         fprintf(stderr, "glidesim golden: unknown option '%s'\n", opt);
         return -1;
@@ -234,11 +244,11 @@ static int parse_valued(golden_opts *o, const char *opt, const char *v)
 /* A flag option; 0 when opt is none. */
 static int parse_flag(golden_opts *o, const char *opt)
 {
-    int *flag = !strcmp(opt, "--update")     ? &o->update
-                : !strcmp(opt, "--tolerant") ? &o->force_tolerant
-                : !strcmp(opt, "--exact")    ? &o->require_exact
+    int *flag = !strcmp(opt, "--update")                        ? &o->update
+                : !strcmp(opt, "--tolerant")                    ? &o->force_tolerant
+                : !strcmp(opt, "--exact")                       ? &o->require_exact
                 : !strcmp(opt, "--quiet") || !strcmp(opt, "-q") ? &o->quiet
-                                             : NULL;
+                                                                : NULL;
     if (flag) *flag = 1;
     return flag != NULL;
 }

@@ -19,14 +19,13 @@ typedef struct hash_row {
 
 static void hash_usage(FILE *f)
 {
-    fprintf(f,
-            "usage: glidesim hash [--json] IMAGE.png...\n\n"
-            "Per image: the exact hash of the decoded pixels (" GS_EXACT_HASH_NAME " of width and height as\n"
-            "uint32 little-endian, then the RGBA8 rows top to bottom; not of the PNG bytes) and the\n"
-            "64-bit DCT perceptual hash, as lines\n"
-            "  " GS_EXACT_HASH_NAME ":<32 hex> " GS_PHASH_NAME ":<16 hex> <path>\n"
-            "  --json   one JSON document instead\n"
-            "exit status: 0 all hashed, 2 bad input (nothing is printed then)\n");
+    fprintf(f, "usage: glidesim hash [--json] IMAGE.png...\n\n"
+               "Per image: the exact hash of the decoded pixels (" GS_EXACT_HASH_NAME " of width and height as\n"
+               "uint32 little-endian, then the RGBA8 rows top to bottom; not of the PNG bytes) and the\n"
+               "64-bit DCT perceptual hash, as lines\n"
+               "  " GS_EXACT_HASH_NAME ":<32 hex> " GS_PHASH_NAME ":<16 hex> <path>\n"
+               "  --json   one JSON document instead\n"
+               "exit status: 0 all hashed, 2 bad input (nothing is printed then)\n");
 }
 
 static void print_json(const hash_row *rows, int n)
@@ -114,11 +113,11 @@ int gs_cmd_hash(int argc, char **argv)
     for (int i = 0; i < n; i++)
         if (hash_one(argv[first + i], &rows[i])) bad++;
     if (!bad) {
-        if (json) print_json(rows, n);
+        if (json)
+            print_json(rows, n);
         else
             for (int i = 0; i < n; i++)
-                printf(GS_EXACT_HASH_NAME ":%s " GS_PHASH_NAME ":%s %s\n", rows[i].exact, rows[i].phash,
-                       rows[i].path);
+                printf(GS_EXACT_HASH_NAME ":%s " GS_PHASH_NAME ":%s %s\n", rows[i].exact, rows[i].phash, rows[i].path);
     }
     free(rows);
     return bad ? 2 : 0;

@@ -9,23 +9,21 @@
 
 static void plot_usage(FILE *f)
 {
-    fprintf(f,
-            "usage: glidesim plot RUN_DIR [RUN_DIR...] --figure NAME -o FILE.{png,svg,pdf}\n"
-            "                     [--label L]... [--body sg|sf|both] [--time T0:T1]\n"
-            "                     [--size WxH] [--dpi N] [--title T]\n\n"
-            "Draws one figure from run folders written by `glidesim run` (timeseries.csv,\n"
-            "summary.json). Several folders are overlaid with a legend.\n\n"
-            "  --figure NAME  one of:");
+    fprintf(f, "usage: glidesim plot RUN_DIR [RUN_DIR...] --figure NAME -o FILE.{png,svg,pdf}\n"
+               "                     [--label L]... [--body sg|sf|both] [--time T0:T1]\n"
+               "                     [--size WxH] [--dpi N] [--title T]\n\n"
+               "Draws one figure from run folders written by `glidesim run` (timeseries.csv,\n"
+               "summary.json). Several folders are overlaid with a legend.\n\n"
+               "  --figure NAME  one of:");
     for (int i = 0; i < GS_FIG_COUNT; i++) fprintf(f, " %s", gs_plot_figure_name((gs_plot_figure)i));
-    fprintf(f,
-            "\n  -o FILE        output; the extension picks PNG, SVG or PDF\n"
-            "  --label L      legend label of the next run folder, in order (default: folder name)\n"
-            "  --body B       sg, sf or both (default both: SF and SG where both apply)\n"
-            "  --time T0:T1   only the samples from T0 to T1 seconds (e.g. 0:100, the paper's Figure 8)\n"
-            "  --size WxH     figure size in mm (default 160x100)\n"
-            "  --dpi N        PNG resolution (default 200)\n"
-            "  --title T      title above the plot (default none)\n\n"
-            "exit status: 0 success, 1 cannot write, 2 bad input\n");
+    fprintf(f, "\n  -o FILE        output; the extension picks PNG, SVG or PDF\n"
+               "  --label L      legend label of the next run folder, in order (default: folder name)\n"
+               "  --body B       sg, sf or both (default both: SF and SG where both apply)\n"
+               "  --time T0:T1   only the samples from T0 to T1 seconds (e.g. 0:100, the paper's Figure 8)\n"
+               "  --size WxH     figure size in mm (default 160x100)\n"
+               "  --dpi N        PNG resolution (default 200)\n"
+               "  --title T      title above the plot (default none)\n\n"
+               "exit status: 0 success, 1 cannot write, 2 bad input\n");
 }
 
 static int bad(const char *fmt, const char *arg)
@@ -84,24 +82,29 @@ static int parse_args(int argc, char **argv, plot_args *a)
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i];
         if (!strcmp(o, "--figure") || !strcmp(o, "-o") || !strcmp(o, "--label") || !strcmp(o, "--size") ||
-            !strcmp(o, "--dpi") || !strcmp(o, "--title") || !strcmp(o, "--body") ||
-            !strcmp(o, "--time")) {
+            !strcmp(o, "--dpi") || !strcmp(o, "--title") || !strcmp(o, "--body") || !strcmp(o, "--time")) {
             if (need_value(i, argc, o)) return 2;
             const char *v = argv[++i];
-            if (!strcmp(o, "--figure")) figure = v;
-            else if (!strcmp(o, "-o")) a->out = v;
-            else if (!strcmp(o, "--title")) a->title = v;
+            if (!strcmp(o, "--figure"))
+                figure = v;
+            else if (!strcmp(o, "-o"))
+                a->out = v;
+            else if (!strcmp(o, "--title"))
+                a->title = v;
             else if (!strcmp(o, "--time")) {
                 if (parse_window(v, &a->t0_s, &a->t1_s))
                     return bad("--time '%s': expected T0:T1 in seconds with T0 < T1 (e.g. 0:100)", v);
                 a->window = 1;
             } else if (!strcmp(o, "--body")) {
-                if (!strcmp(v, "sg")) a->body = GS_PLOT_BODY_SG;
-                else if (!strcmp(v, "sf")) a->body = GS_PLOT_BODY_SF;
-                else if (!strcmp(v, "both")) a->body = GS_PLOT_BODY_BOTH;
-                else return bad("--body '%s': expected sg, sf or both", v);
-            }
-            else if (!strcmp(o, "--label")) {
+                if (!strcmp(v, "sg"))
+                    a->body = GS_PLOT_BODY_SG;
+                else if (!strcmp(v, "sf"))
+                    a->body = GS_PLOT_BODY_SF;
+                else if (!strcmp(v, "both"))
+                    a->body = GS_PLOT_BODY_BOTH;
+                else
+                    return bad("--body '%s': expected sg, sf or both", v);
+            } else if (!strcmp(o, "--label")) {
                 if (a->n_labels >= GS_PLOT_RUNS_MAX) return bad("more than %s labels", "8");
                 a->labels[a->n_labels++] = v;
             } else if (!strcmp(o, "--size")) {

@@ -59,13 +59,12 @@ static void on_frame(void *user, long done, long total)
 static int check_output_dir(const char *dir, gs_error *err)
 {
     if (gs_make_dirs(dir, err)) {
-        char why[sizeof err->message + sizeof err->file + 8];   /* err is rewritten below */
+        char why[sizeof err->message + sizeof err->file + 8]; /* err is rewritten below */
         snprintf(why, sizeof why, "%s: %s", err->file, err->message);
         return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "cannot create the output folder (%s)", why);
     }
     if (access(dir, W_OK) != 0)
-        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "output folder not writable: %s",
-                            strerror(errno));
+        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "output folder not writable: %s", strerror(errno));
     return 0;
 }
 
@@ -80,8 +79,7 @@ static int apply_options(gs_scene *sc, gs_error *err)
         msaa_samples = atoi(opt_msaa);
     }
     gs_render_settings *rs = &sc->render;
-    if (opt_png)
-        rs->png_every = 1;
+    if (opt_png) rs->png_every = 1;
     if (opt_png_every) {
         char *end;
         long k = strtol(opt_png_every, &end, 10);
@@ -90,16 +88,13 @@ static int apply_options(gs_scene *sc, gs_error *err)
                                 opt_png_every);
         rs->png_every = (int)k;
     }
-    if (opt_no_video)
-        rs->video = -1;
+    if (opt_no_video) rs->video = -1;
     if (opt_video) {
         if (strchr(opt_video, '/') || !opt_video[0])
-            return gs_error_set(err, GS_ERR_INPUT, "", 0, "--video", "'%s': give a file name, not a path",
-                                opt_video);
+            return gs_error_set(err, GS_ERR_INPUT, "", 0, "--video", "'%s': give a file name, not a path", opt_video);
         snprintf(rs->video_file, sizeof rs->video_file, "%s", opt_video);
     }
-    if (opt_backend)
-        snprintf(rs->backend, sizeof rs->backend, "%s", opt_backend);
+    if (opt_backend) snprintf(rs->backend, sizeof rs->backend, "%s", opt_backend);
     if (rs->video >= 0 && !gs_video_codec_available(rs->codec))
         return gs_error_set(err, GS_ERR_INPUT, sc->path, 0, "render.codec",
                             "no video encoder named '%s' in this FFmpeg", rs->codec);
@@ -116,8 +111,7 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     memset(&err, 0, sizeof err);
     gs_render_desc probe;
     if (apply_options(sc, &err) || gs_render_desc_from_settings(&sc->render, &sc->sim, &probe, &err)) {
-        if (!err.file[0])
-            snprintf(err.file, sizeof err.file, "%s", sc->path);
+        if (!err.file[0]) snprintf(err.file, sizeof err.file, "%s", sc->path);
         gs_cli_print_error(&err);
         return 2;
     }
@@ -143,10 +137,15 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     snprintf(label, sizeof label, "render %s", sc->name);
     gs_progress_desc pd = {.label = label, .unit = "frames", .total = (double)total, .quiet = cli->quiet};
     gs_progress prog = gs_progress_make(&pd);
-    gs_render_run_desc d = {.sim = &sc->sim, .settings = rs, .title = sc->name,
+    gs_render_run_desc d = {.sim = &sc->sim,
+                            .settings = rs,
+                            .title = sc->name,
                             .video_path = rs->video >= 0 ? video : NULL,
-                            .png_dir = rs->png_every > 0 ? frames : NULL, .png_every = rs->png_every,
-                            .progress = on_frame, .progress_user = &prog, .msaa = msaa_samples};
+                            .png_dir = rs->png_every > 0 ? frames : NULL,
+                            .png_every = rs->png_every,
+                            .progress = on_frame,
+                            .progress_user = &prog,
+                            .msaa = msaa_samples};
     gs_record rec;
     gs_record_init(&rec);
     gs_render_run_result res;
@@ -161,17 +160,14 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     gs_record_free(&rec);
     if (rc) {
         gs_cli_print_error(&err);
-        rmdir(frames);   /* only if no frame was written */
+        rmdir(frames); /* only if no frame was written */
         return gs_cli_exit_status(&err);
     }
     if (!cli->quiet) {
-        fprintf(stderr, "glidesim: %ld frames %dx%d in %.1f s (%.1f frames/s) on %s\n", res.frames,
-                probe.width, probe.height, res.wall_s, res.wall_s > 0 ? res.frames / res.wall_s : 0.0,
-                res.gl_renderer);
-        if (d.video_path)
-            fprintf(stderr, "glidesim: wrote %s (%s)\n", video, res.codec);
-        if (res.pngs)
-            fprintf(stderr, "glidesim: wrote %ld PNGs in %s\n", res.pngs, frames);
+        fprintf(stderr, "glidesim: %ld frames %dx%d in %.1f s (%.1f frames/s) on %s\n", res.frames, probe.width,
+                probe.height, res.wall_s, res.wall_s > 0 ? res.frames / res.wall_s : 0.0, res.gl_renderer);
+        if (d.video_path) fprintf(stderr, "glidesim: wrote %s (%s)\n", video, res.codec);
+        if (res.pngs) fprintf(stderr, "glidesim: wrote %ld PNGs in %s\n", res.pngs, frames);
         fprintf(stderr, "glidesim: wrote %s/timeseries.csv and %s/summary.json\n", dir, dir);
     }
     return 0;
@@ -181,10 +177,8 @@ int gs_cmd_render(int argc, char **argv)
 {
     gs_cli cli;
     int rc = gs_cli_parse(&cli, &RENDER_CLI, argc, argv);
-    if (rc == GS_CLI_DONE)
-        return 0;
-    if (rc != GS_CLI_OK)
-        return 2;
+    if (rc == GS_CLI_DONE) return 0;
+    if (rc != GS_CLI_OK) return 2;
     gs_scene sc;
     if (gs_cli_load_scene(&cli, &sc)) {
         gs_cli_free(&cli);

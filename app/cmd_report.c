@@ -25,47 +25,85 @@
 #include "progress.h"
 #include "validation.h"
 
-enum { SC_LONG = 0, SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D, SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D,
-       SC_COUNT };
+enum { SC_LONG = 0, SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D, SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D, SC_COUNT };
 
 static const char *const SCENES[SC_COUNT] = {
     "longitudinal_A", "turning_A", "turning_B", "turning_C", "turning_D",
-    "heading_A", "heading_B", "heading_C", "heading_D",
+    "heading_A",      "heading_B", "heading_C", "heading_D",
 };
 
 /* One figure of the report: which runs, which figure, and the paper's
  * figure it regenerates (0: none, an extra of ours). */
 typedef struct report_fig {
-    const char *file;           /* base name in figures/ */
+    const char *file; /* base name in figures/ */
     gs_plot_figure figure;
     int runs[4];
     int n_runs;
     gs_plot_body body;
     int paper_fig;
-    const char *caption;        /* the paper's caption, or ours for extras */
-    const char *note;           /* what to compare */
-    double t_max_s;             /* > 0: only the first t_max_s seconds, as the paper's caption says */
+    const char *caption; /* the paper's caption, or ours for extras */
+    const char *note;    /* what to compare */
+    double t_max_s;      /* > 0: only the first t_max_s seconds, as the paper's caption says */
 } report_fig;
 
 #define TURN4 {SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D}, 4
 #define HEAD4 {SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D}, 4
 
 static const report_fig FIGS[] = {
-    {"fig07_vertical", GS_FIG_VERTICAL, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 7, "Motion of a WG on vertical plane.",
-     "SF at the surface, SG about 7 m below, the umbilical at five instants of the first 100 s.", 100},
-    {"fig08_surge_speed", GS_FIG_SURGE_SPEED, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 8,
+    {"fig07_vertical",
+     GS_FIG_VERTICAL,
+     {SC_LONG},
+     1,
+     GS_PLOT_BODY_BOTH,
+     7,
+     "Motion of a WG on vertical plane.",
+     "SF at the surface, SG about 7 m below, the umbilical at five instants of the first 100 s.",
+     100},
+    {"fig08_surge_speed",
+     GS_FIG_SURGE_SPEED,
+     {SC_LONG},
+     1,
+     GS_PLOT_BODY_BOTH,
+     8,
      "Longitudinal velocities of SG and SF in first 100 s.",
-     "The paper: wave-frequency oscillation, the SG fluctuating more than the SF; mean 0.161 m/s.", 100},
-    {"fig09_trajectory", GS_FIG_TRAJECTORY, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 9,
-     "Motion of a WG on horizontal plane.", "SF and SG tracks stay together under the umbilical constraint.", 0},
-    {"fig10_heading", GS_FIG_HEADING, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 10,
+     "The paper: wave-frequency oscillation, the SG fluctuating more than the SF; mean 0.161 m/s.",
+     100},
+    {"fig09_trajectory",
+     GS_FIG_TRAJECTORY,
+     {SC_TURN_A},
+     1,
+     GS_PLOT_BODY_BOTH,
+     9,
+     "Motion of a WG on horizontal plane.",
+     "SF and SG tracks stay together under the umbilical constraint.",
+     0},
+    {"fig10_heading",
+     GS_FIG_HEADING,
+     {SC_TURN_A},
+     1,
+     GS_PLOT_BODY_BOTH,
+     10,
      "Heading of SG and SF during the turning motion.",
-     "Heading grows roughly linearly under +20 deg rudder, then turns back under -50 deg.", 0},
-    {"fig11_sway_speed", GS_FIG_SWAY_SPEED, {SC_TURN_A}, 1, GS_PLOT_BODY_BOTH, 11,
-     "Lateral velocities of SG and SF in turning motion.", "Negative sway under positive rudder, positive after 100 s.", 0},
-    {"fig12_heading_control", GS_FIG_HEADING, {SC_HEAD_A}, 1, GS_PLOT_BODY_BOTH, 12,
+     "Heading grows roughly linearly under +20 deg rudder, then turns back under -50 deg.",
+     0},
+    {"fig11_sway_speed",
+     GS_FIG_SWAY_SPEED,
+     {SC_TURN_A},
+     1,
+     GS_PLOT_BODY_BOTH,
+     11,
+     "Lateral velocities of SG and SF in turning motion.",
+     "Negative sway under positive rudder, positive after 100 s.",
+     0},
+    {"fig12_heading_control",
+     GS_FIG_HEADING,
+     {SC_HEAD_A},
+     1,
+     GS_PLOT_BODY_BOTH,
+     12,
      "Heading response of SG and SF when using the PID controller.",
-     "Heading fluctuates about the 20 deg set point; the SF oscillates more than the SG.", 0},
+     "Heading fluctuates about the 20 deg set point; the SF oscillates more than the SG.",
+     0},
     {"fig13_heading", GS_FIG_HEADING, TURN4, GS_PLOT_BODY_SG, 13,
      "Heading of SG in turning motion under different conditions.",
      "B, C, D turn faster than A (higher waves); A differs most.", 0},
@@ -83,14 +121,21 @@ static const report_fig FIGS[] = {
     {"fig18_heading_tracking", GS_FIG_HEADING, HEAD4, GS_PLOT_BODY_BOTH, 18,
      "Heading tracking curves of wave gliders under different conditions.",
      "SF overshoots and oscillates more than the SG; worse at Hs 1.25 m; currents matter little.", 0},
-    {"fig19_rudder", GS_FIG_RUDDER, HEAD4, GS_PLOT_BODY_BOTH, 19, "Rudder angle variation curves under different conditions.",
+    {"fig19_rudder", GS_FIG_RUDDER, HEAD4, GS_PLOT_BODY_BOTH, 19,
+     "Rudder angle variation curves under different conditions.",
      "Large initial deflection, then small corrections; more rudder activity at Hs 1.25 m.", 0},
     {"heading_error", GS_FIG_HEADING_ERROR, HEAD4, GS_PLOT_BODY_BOTH, 0,
      "Heading error of SF and SG under heading control, with the MAE of Table 7.",
      "The MAE in the legend is summary.json's (seed 1); Table 7 averages over seeds.", 0},
-    {"tension_longitudinal", GS_FIG_TENSION, {SC_LONG}, 1, GS_PLOT_BODY_BOTH, 0,
+    {"tension_longitudinal",
+     GS_FIG_TENSION,
+     {SC_LONG},
+     1,
+     GS_PLOT_BODY_BOTH,
+     0,
      "Umbilical tension during the longitudinal run.",
-     "The paper states the umbilical \"remains in tension throughout\"; zero means slack.", 0},
+     "The paper states the umbilical \"remains in tension throughout\"; zero means slack.",
+     0},
     {"tension_turning", GS_FIG_TENSION, TURN4, GS_PLOT_BODY_BOTH, 0, "Umbilical tension during the turning runs.",
      "Snap loads grow with wave height.", 0},
 };
@@ -132,10 +177,12 @@ static int write_run(const char *dir, const gs_scene *sc, const gs_record *rec, 
         return -1;
     }
     int rc = 0;
-    if (gs_output_csv_write(csv.f, rec)) rc = gs_error_set(err, GS_ERR_IO, csv.path, 0, NULL, "write error");
+    if (gs_output_csv_write(csv.f, rec))
+        rc = gs_error_set(err, GS_ERR_IO, csv.path, 0, NULL, "write error");
     else if (gs_output_summary_write(sum.f, sc, m, rec->n))
         rc = gs_error_set(err, GS_ERR_IO, sum.path, 0, NULL, "write error");
-    else if (gs_atomic_commit(&csv, err)) rc = -1;
+    else if (gs_atomic_commit(&csv, err))
+        rc = -1;
     else if (gs_atomic_commit(&sum, err)) {
         unlink(csv.path);
         rc = -1;
@@ -198,8 +245,14 @@ static int draw_figure(report *r, const report_fig *fg, gs_error *err)
         labels[i] = COND_LABEL[k == SC_LONG ? 0 : (k - SC_TURN_A) % 4];
     }
     gs_plot_desc d = {
-        .figure = fg->figure, .runs = runs, .n_runs = fg->n_runs, .labels = labels, .body = fg->body,
-        .window = fg->t_max_s > 0, .t_min_s = 0, .t_max_s = fg->t_max_s,
+        .figure = fg->figure,
+        .runs = runs,
+        .n_runs = fg->n_runs,
+        .labels = labels,
+        .body = fg->body,
+        .window = fg->t_max_s > 0,
+        .t_min_s = 0,
+        .t_max_s = fg->t_max_s,
     };
     for (int e = 0; e < 3; e++) {
         char path[1300];
@@ -214,11 +267,16 @@ static int draw_figure(report *r, const report_fig *fg, gs_error *err)
 static void html_escape(FILE *f, const char *s)
 {
     for (; *s; s++) {
-        if (*s == '<') fputs("&lt;", f);
-        else if (*s == '>') fputs("&gt;", f);
-        else if (*s == '&') fputs("&amp;", f);
-        else if (*s == '"') fputs("&quot;", f);
-        else fputc(*s, f);
+        if (*s == '<')
+            fputs("&lt;", f);
+        else if (*s == '>')
+            fputs("&gt;", f);
+        else if (*s == '&')
+            fputs("&amp;", f);
+        else if (*s == '"')
+            fputs("&quot;", f);
+        else
+            fputc(*s, f);
     }
 }
 
@@ -235,13 +293,15 @@ static void html_head(FILE *f, const report *r)
                "th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right}th{background:#f4f4f4}\n"
                "td.l,th.l{text-align:left}.paper{color:#555}.note{font-size:.9em;color:#444}\n"
                "</style>\n</head>\n<body>\n");
-    fprintf(f, "<h1>glidesim report: the wave glider of Li, Gu &amp; Zhu (2025)</h1>\n"
-               "<p>Every scene of <code>%s</code> run by glidesim %s and drawn as the figures of "
-               "Li, P.; Gu, L.; Zhu, L. <i>Motion Characteristics Analysis of the Wave Glider Under Wave and "
-               "Current Coupling</i>, J. Mar. Sci. Eng. 2025, 13, 2272. Figures are from one run per scene "
-               "(the scene's own seed); the tables average over %d seeds, because one 200 s sea differs "
-               "from the next. Run folders: <code>runs/</code>; figures as SVG, PDF and PNG: "
-               "<code>figures/</code>.</p>\n", r->scene_dir, GLIDESIM_VERSION, r->seeds);
+    fprintf(f,
+            "<h1>glidesim report: the wave glider of Li, Gu &amp; Zhu (2025)</h1>\n"
+            "<p>Every scene of <code>%s</code> run by glidesim %s and drawn as the figures of "
+            "Li, P.; Gu, L.; Zhu, L. <i>Motion Characteristics Analysis of the Wave Glider Under Wave and "
+            "Current Coupling</i>, J. Mar. Sci. Eng. 2025, 13, 2272. Figures are from one run per scene "
+            "(the scene's own seed); the tables average over %d seeds, because one 200 s sea differs "
+            "from the next. Run folders: <code>runs/</code>; figures as SVG, PDF and PNG: "
+            "<code>figures/</code>.</p>\n",
+            r->scene_dir, GLIDESIM_VERSION, r->seeds);
 }
 
 static void html_figure(FILE *f, const report_fig *fg)
@@ -249,14 +309,18 @@ static void html_figure(FILE *f, const report_fig *fg)
     fprintf(f, "<figure id=\"%s\">\n<img src=\"figures/%s.png\" alt=\"", fg->file, fg->file);
     html_escape(f, fg->caption);
     fprintf(f, "\">\n<figcaption>");
-    if (fg->paper_fig) fprintf(f, "<b>Paper Figure %d.</b> ", fg->paper_fig);
-    else fprintf(f, "<b>Extra.</b> ");
+    if (fg->paper_fig)
+        fprintf(f, "<b>Paper Figure %d.</b> ", fg->paper_fig);
+    else
+        fprintf(f, "<b>Extra.</b> ");
     html_escape(f, fg->caption);
     fprintf(f, " <span class=\"note\">");
     html_escape(f, fg->note);
-    fprintf(f, "</span> <span class=\"files\">[<a href=\"figures/%s.svg\">SVG</a> "
-               "<a href=\"figures/%s.pdf\">PDF</a> <a href=\"figures/%s.png\">PNG</a>]</span>"
-               "</figcaption>\n</figure>\n", fg->file, fg->file, fg->file);
+    fprintf(f,
+            "</span> <span class=\"files\">[<a href=\"figures/%s.svg\">SVG</a> "
+            "<a href=\"figures/%s.pdf\">PDF</a> <a href=\"figures/%s.png\">PNG</a>]</span>"
+            "</figcaption>\n</figure>\n",
+            fg->file, fg->file, fg->file);
 }
 
 static void html_figures(FILE *f, int paper_lo, int paper_hi, const char *title)
@@ -285,11 +349,13 @@ static void cell(FILE *f, gs_val_stat s, double paper, const char *fmt) { cell_p
 
 static void html_table6(FILE *f, const gs_validation *v)
 {
-    fprintf(f, "<h2>Table 6: turning motion of the SG</h2>\n<p class=\"note\">Rudder +20&deg; for 0&ndash;100 s, "
-               "&minus;50&deg; for 100&ndash;200 s. glidesim: mean &plusmn; spread (standard deviation between "
-               "seeds) over %d seeds; paper in grey. Yaw rate in rad/s: the paper's header says deg/s, but only "
-               "rad/s gives the turning radius u/r of about 3 m and the one loop per 100 s that its text "
-               "describes.</p>\n", v->seeds);
+    fprintf(f,
+            "<h2>Table 6: turning motion of the SG</h2>\n<p class=\"note\">Rudder +20&deg; for 0&ndash;100 s, "
+            "&minus;50&deg; for 100&ndash;200 s. glidesim: mean &plusmn; spread (standard deviation between "
+            "seeds) over %d seeds; paper in grey. Yaw rate in rad/s: the paper's header says deg/s, but only "
+            "rad/s gives the turning radius u/r of about 3 m and the one loop per 100 s that its text "
+            "describes.</p>\n",
+            v->seeds);
     fprintf(f, "<table>\n<tr><th class=\"l\">cond.</th><th>rudder</th><th colspan=2>u mean (m/s)</th>"
                "<th colspan=2>u std</th><th colspan=2>r mean (rad/s)</th><th colspan=2>r std</th>"
                "<th colspan=2>v mean (m/s)</th><th colspan=2>v std</th></tr>\n");
@@ -309,16 +375,19 @@ static void html_table6(FILE *f, const gs_validation *v)
             cell(f, t->v_std, q->v_std, "%.3f");
             fprintf(f, "</tr>\n");
         }
-    fprintf(f, "</table>\n<p>Longitudinal run (condition A, rudder 0): SG mean surge speed "
-               "%.3f &plusmn; %.3f m/s; paper %.3f m/s (Wen: 0.17 m/s).</p>\n",
+    fprintf(f,
+            "</table>\n<p>Longitudinal run (condition A, rudder 0): SG mean surge speed "
+            "%.3f &plusmn; %.3f m/s; paper %.3f m/s (Wen: 0.17 m/s).</p>\n",
             v->longitudinal_u.mean, v->longitudinal_u.spread, GS_PAPER_LONGITUDINAL_U);
 }
 
 static void html_table7(FILE *f, const gs_validation *v)
 {
-    fprintf(f, "<h2>Table 7: heading control</h2>\n<p class=\"note\">PID on the SG heading, target 20&deg;, "
-               "200 s. MAE over the whole run (including the initial turn from 0&deg; to 20&deg;); MV = mean "
-               "|&Delta;&delta;| per control sample. glidesim: mean &plusmn; spread over %d seeds.</p>\n", v->seeds);
+    fprintf(f,
+            "<h2>Table 7: heading control</h2>\n<p class=\"note\">PID on the SG heading, target 20&deg;, "
+            "200 s. MAE over the whole run (including the initial turn from 0&deg; to 20&deg;); MV = mean "
+            "|&Delta;&delta;| per control sample. glidesim: mean &plusmn; spread over %d seeds.</p>\n",
+            v->seeds);
     fprintf(f, "<table>\n<tr><th class=\"l\">cond.</th><th colspan=2>SF MAE (deg)</th><th colspan=2>SG MAE (deg)</th>"
                "<th colspan=2>rudder MV (deg)</th></tr>\n<tr><th></th>");
     for (int i = 0; i < 3; i++) fprintf(f, "<th>glidesim</th><th>paper</th>");
@@ -343,8 +412,9 @@ static void html_runs(FILE *f, const report *r)
     for (int k = 0; k < SC_COUNT; k++) {
         const gs_json *s = &r->runs[k].summary;
         const gs_json *u = gs_json_get(s, "umbilical");
-        fprintf(f, "<tr><td class=\"l\"><a href=\"runs/%s/summary.json\">%s</a></td><td>%.0f</td><td>%.2f</td>"
-                   "<td>%.3f</td><td>%.3f</td><td>%.3f</td><td>%.1f</td><td>%.1f</td><td>%.3f</td></tr>\n",
+        fprintf(f,
+                "<tr><td class=\"l\"><a href=\"runs/%s/summary.json\">%s</a></td><td>%.0f</td><td>%.2f</td>"
+                "<td>%.3f</td><td>%.3f</td><td>%.3f</td><td>%.1f</td><td>%.1f</td><td>%.3f</td></tr>\n",
                 SCENES[k], SCENES[k], gs_json_get_number(s, "seed", NAN), gs_json_get_number(s, "hs_target_m", NAN),
                 gs_json_get_number(s, "hs_realised_m", NAN), gs_json_get_number(s, "sg_speed_mean_m_s", NAN),
                 gs_json_get_number(s, "sf_speed_mean_m_s", NAN), gs_json_get_number(u, "tension_mean_n", NAN),
@@ -371,10 +441,12 @@ static int write_page(const report *r, gs_error *err)
     html_table7(f, &r->val);
     html_figures(f, 0, 0, "More figures");
     html_runs(f, r);
-    fprintf(f, "<p class=\"note\">Conditions (paper Table 5): A Hs 0.5 m, &omega;<sub>p</sub> 1 rad/s, no current; "
-               "B Hs 1.25 m, &omega;<sub>p</sub> 0.84 rad/s; C as B with a 0.1 m/s current toward 0&deg; (north, against the waves, which travel toward 180&deg;); "
-               "D as B with a 0.1 m/s current toward 90&deg; (east). Trajectories: &eta; (east) across, &xi; (north) up, "
-               "equal scales (see docs/plots.md).</p>\n</body>\n</html>\n");
+    fprintf(f,
+            "<p class=\"note\">Conditions (paper Table 5): A Hs 0.5 m, &omega;<sub>p</sub> 1 rad/s, no current; "
+            "B Hs 1.25 m, &omega;<sub>p</sub> 0.84 rad/s; C as B with a 0.1 m/s current toward 0&deg; (north, against "
+            "the waves, which travel toward 180&deg;); "
+            "D as B with a 0.1 m/s current toward 90&deg; (east). Trajectories: &eta; (east) across, &xi; (north) up, "
+            "equal scales (see docs/plots.md).</p>\n</body>\n</html>\n");
     if (ferror(f)) {
         gs_atomic_abort(&af);
         return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "write error");
@@ -473,9 +545,12 @@ int gs_cmd_report(int argc, char **argv)
         fprintf(stderr, "glidesim: report: --set is not supported; edit copies of the scenes and use --scenes DIR\n");
         status = 2;
     }
-    if (scenes) snprintf(r->scene_dir, sizeof r->scene_dir, "%s", scenes);
-    else if (is_dir("scenes/paper")) snprintf(r->scene_dir, sizeof r->scene_dir, "scenes/paper");
-    else snprintf(r->scene_dir, sizeof r->scene_dir, "%s/scenes/paper", GLIDESIM_SOURCE_DIR);
+    if (scenes)
+        snprintf(r->scene_dir, sizeof r->scene_dir, "%s", scenes);
+    else if (is_dir("scenes/paper"))
+        snprintf(r->scene_dir, sizeof r->scene_dir, "scenes/paper");
+    else
+        snprintf(r->scene_dir, sizeof r->scene_dir, "%s/scenes/paper", GLIDESIM_SOURCE_DIR);
     if (status == 0 && !is_dir(r->scene_dir)) {
         fprintf(stderr, "glidesim: %s: no such folder of scenes (see --scenes)\n", r->scene_dir);
         status = 2;

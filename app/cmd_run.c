@@ -40,10 +40,11 @@ static int on_progress(void *user, double t_s, double duration_s)
 /* The few numbers one looks at first; the rest is in summary.json. */
 static void print_headline(const gs_scene *sc, const gs_metrics *m)
 {
-    fprintf(stderr, "%s: Hs %.2f m (target %.2f), mean surge speed SG %.3f m/s, SF %.3f m/s, "
+    fprintf(stderr,
+            "%s: Hs %.2f m (target %.2f), mean surge speed SG %.3f m/s, SF %.3f m/s, "
             "tension mean %.0f N, max %.0f N, slack %.1f%%\n",
-            sc->name, m->hs_realised_m, m->hs_target_m, m->sg_speed_mean_m_s, m->sf_speed_mean_m_s,
-            m->tension_mean_n, m->tension_max_n, 100.0 * m->slack_fraction);
+            sc->name, m->hs_realised_m, m->hs_target_m, m->sg_speed_mean_m_s, m->sf_speed_mean_m_s, m->tension_mean_n,
+            m->tension_max_n, 100.0 * m->slack_fraction);
     if (m->has_heading)
         fprintf(stderr, "%s: heading MAE SG %.2f deg, SF %.2f deg, rudder MV %.3f deg\n", sc->name,
                 m->sg_mae_rad / GS_DEG, m->sf_mae_rad / GS_DEG, m->rudder_mv_rad / GS_DEG);
@@ -63,7 +64,7 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
     if (gs_make_dirs(dir, &err)) {
         gs_cli_print_error(&err);
         gs_sim_free(sim);
-        return 2;   /* an output path that cannot be made is bad input, as for render */
+        return 2; /* an output path that cannot be made is bad input, as for render */
     }
     char label[200];
     snprintf(label, sizeof label, "run %s", sc->name);
@@ -85,8 +86,7 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
             gs_cli_print_error(&err);
             status = 1;
         } else if (!cli->quiet) {
-            fprintf(stderr, "glidesim: wrote %s/timeseries.csv (%zu rows) and %s/summary.json\n", dir, rec.n,
-                    dir);
+            fprintf(stderr, "glidesim: wrote %s/timeseries.csv (%zu rows) and %s/summary.json\n", dir, rec.n, dir);
             print_headline(sc, &m);
         }
     }

@@ -29,7 +29,8 @@ int gs_cmd_validate(int argc, char **argv)
     const char *seeds_s = NULL, *scenes = NULL;
     const gs_cli_option opts[] = {
         {"--seeds", "N", "seeds per scene (default 8); tables give mean ± spread over them", &seeds_s, NULL},
-        {"--scenes", "DIR", "folder with the paper scenes (default scenes/paper, else the source tree's)", &scenes, NULL},
+        {"--scenes", "DIR", "folder with the paper scenes (default scenes/paper, else the source tree's)", &scenes,
+         NULL},
         {NULL, NULL, NULL, NULL, NULL},
     };
     const gs_cli_desc desc = {

@@ -52,7 +52,9 @@ static void write_frames(FILE *f, const gs_golden_baseline *b)
         char ex[33], ph[17];
         gs_exact_hash_hex(fr->exact, ex);
         gs_phash_hex(fr->phash, ph);
-        fprintf(f, "%s\n    {\"t_s\": %.9g, \"file\": \"%s\", \"width\": %d, \"height\": %d, \"exact\": \"%s\", \"phash\": \"%s\"}",
+        fprintf(f,
+                "%s\n    {\"t_s\": %.9g, \"file\": \"%s\", \"width\": %d, \"height\": %d, \"exact\": \"%s\", "
+                "\"phash\": \"%s\"}",
                 i ? "," : "", fr->t_s, fr->file, fr->width, fr->height, ex, ph);
     }
     fprintf(f, "\n  ]\n");
@@ -64,8 +66,9 @@ static void write_baseline(FILE *f, const gs_golden_baseline *b, const char *cas
     write_string(f, case_name);
     fprintf(f, ",\n  \"made_by\": \"glidesim golden --update\",\n");
     write_identity(f, &b->id);
-    fprintf(f, "  \"tolerance\": {\"threshold\": %.9g, \"max_diff_pixels\": %ld, \"max_mean_delta\": %.9g, "
-               "\"max_phash_distance\": %d},\n",
+    fprintf(f,
+            "  \"tolerance\": {\"threshold\": %.9g, \"max_diff_pixels\": %ld, \"max_mean_delta\": %.9g, "
+            "\"max_phash_distance\": %d},\n",
             b->tol.threshold, b->tol.max_diff_pixels, b->tol.max_mean_delta, b->tol.max_phash_distance);
     write_frames(f, b);
     fprintf(f, "}\n");
@@ -96,8 +99,8 @@ void gs_golden_baseline_from_frames(gs_golden_baseline *b, const gs_golden_frame
     }
 }
 
-int gs_golden_baseline_save(const gs_golden_baseline *b, const gs_golden_frames *f, const char *dir,
-                            const char *name, gs_error *err)
+int gs_golden_baseline_save(const gs_golden_baseline *b, const gs_golden_frames *f, const char *dir, const char *name,
+                            gs_error *err)
 {
     char path[1200];
     for (int i = 0; i < b->nframes; i++) {
@@ -132,8 +135,7 @@ static int json_number(const gs_ynode *root, const char *path, const char *file,
     return 0;
 }
 
-static int json_copy(const gs_ynode *root, const char *path, const char *file, char *out, size_t size,
-                     gs_error *err)
+static int json_copy(const gs_ynode *root, const char *path, const char *file, char *out, size_t size, gs_error *err)
 {
     const char *t = json_text(root, path, file, err);
     if (!t) return -1;

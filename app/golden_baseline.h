@@ -15,13 +15,13 @@
 typedef struct gs_golden_tolerance {
     double threshold;
     long max_diff_pixels;
-    double max_mean_delta;   /* largest |mean change| of one channel, levels */
+    double max_mean_delta; /* largest |mean change| of one channel, levels */
     int max_phash_distance;
 } gs_golden_tolerance;
 
 typedef struct gs_golden_frame {
     double t_s;
-    char file[64];           /* the reference PNG, in the case's folder */
+    char file[64]; /* the reference PNG, in the case's folder */
     int width, height;
     gs_exact_hash exact;
     uint64_t phash;
@@ -44,8 +44,8 @@ int gs_golden_baseline_load(gs_golden_baseline *b, const char *path, gs_error *e
 void gs_golden_baseline_from_frames(gs_golden_baseline *b, const gs_golden_frames *f, gs_golden_tolerance tol);
 /* Writes the reference PNGs, then baseline.json (whole or not at all), into
  * DIR/CASE; the frames are those b was made from. */
-int gs_golden_baseline_save(const gs_golden_baseline *b, const gs_golden_frames *f, const char *dir,
-                            const char *name, gs_error *err);
+int gs_golden_baseline_save(const gs_golden_baseline *b, const gs_golden_frames *f, const char *dir, const char *name,
+                            gs_error *err);
 
 #endif
 #endif

@@ -80,8 +80,7 @@ static gs_sim *run_sim(const gs_scene *sc, gs_record *rec, gs_error *err)
     return sim;
 }
 
-static int render_desc_from_scene(const gs_scene *sc, const char *backend_override, gs_render_desc *d,
-                                  gs_error *err)
+static int render_desc_from_scene(const gs_scene *sc, const char *backend_override, gs_render_desc *d, gs_error *err)
 {
     gs_render_settings rs = gs_render_settings_resolve(&sc->render);
     memset(d, 0, sizeof *d);

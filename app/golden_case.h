@@ -28,11 +28,11 @@ int gs_golden_mutation_parse(const char *name, gs_golden_mutation *out);
 /* Zero means: the scene as it is. */
 typedef struct gs_golden_case_desc {
     const char *scene_path;
-    const char *const *sets;  /* --set key.path=value overrides */
+    const char *const *sets; /* --set key.path=value overrides */
     int nsets;
-    const char *backend;      /* NULL: the scene's render.backend */
+    const char *backend; /* NULL: the scene's render.backend */
     gs_golden_mutation mutation;
-    double move_cm;           /* for GS_GOLDEN_MUT_MOVE_FLOAT */
+    double move_cm; /* for GS_GOLDEN_MUT_MOVE_FLOAT */
 } gs_golden_case_desc;
 
 /* What a render of one case produced. */

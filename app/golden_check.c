@@ -55,8 +55,8 @@ static void save_failure(const gs_golden_check_desc *d, const char *ref_path, co
     snprintf(diff_path, sizeof diff_path, "%s/%.*s.diff.png", dir, stem, f->file);
     if (gs_image_save_png(img, new_path, NULL, &err)) gs_golden_print_error(&err);
     save_diff(ref_path, img, diff_path);
-    printf("    new frame: %s\n    diff:      %s\n    see: glidesim compare %s %s --diff %s\n", new_path,
-           diff_path, ref_path, new_path, diff_path);
+    printf("    new frame: %s\n    diff:      %s\n    see: glidesim compare %s %s --diff %s\n", new_path, diff_path,
+           ref_path, new_path, diff_path);
 }
 
 static int check_exact(const gs_golden_frame *f, const gs_image *img, char *why, size_t size)
@@ -79,8 +79,10 @@ static int check_tolerant(const gs_golden_tolerance *tol, const char *ref_path, 
         snprintf(why, size, "no reference frame: %.600s", err.message);
         return 2;
     }
-    gs_compare_desc d = {.threshold = tol->threshold, .max_diff_pixels = tol->max_diff_pixels,
-                         .max_phash_distance = tol->max_phash_distance ? tol->max_phash_distance : GS_COMPARE_PHASH_EQUAL};
+    gs_compare_desc d = {.threshold = tol->threshold,
+                         .max_diff_pixels = tol->max_diff_pixels,
+                         .max_phash_distance =
+                             tol->max_phash_distance ? tol->max_phash_distance : GS_COMPARE_PHASH_EQUAL};
     gs_compare_result r;
     int rc = gs_image_compare(&ref, img, &d, &r, NULL, &err);
     double shift = rc ? 0 : mean_shift(&ref, img);

@@ -11,11 +11,11 @@
 #ifdef GS_GOLDEN_HAVE_RENDER
 
 typedef struct gs_golden_check_desc {
-    const char *dir;   /* the golden directory, holding NAME/ */
-    const char *name;  /* the case */
-    const char *out;   /* failing frames go to OUT/NAME/ */
-    int exact;         /* 1 exact hashes, 0 tolerant comparison */
-    int quiet;         /* 1: print failing frames only */
+    const char *dir;  /* the golden directory, holding NAME/ */
+    const char *name; /* the case */
+    const char *out;  /* failing frames go to OUT/NAME/ */
+    int exact;        /* 1 exact hashes, 0 tolerant comparison */
+    int quiet;        /* 1: print failing frames only */
 } gs_golden_check_desc;
 
 /* Frame count and sizes first, then every frame. Returns 0 all match,

@@ -21,8 +21,7 @@ static void usage(FILE *f)
 {
     fprintf(f, "glidesim %s - wave glider simulator (Li, Gu & Zhu 2025 model)\n\n", GLIDESIM_VERSION);
     fprintf(f, "usage: glidesim <command> [options]\n\ncommands:\n");
-    for (int i = 0; i < N_COMMANDS; i++)
-        fprintf(f, "  %-10s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
+    for (int i = 0; i < N_COMMANDS; i++) fprintf(f, "  %-10s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
     fprintf(f, "\n  glidesim <command> --help   options of one command\n"
                "  glidesim --version          print the version\n\n"
                "exit status: 0 success, 1 a run failed, 2 bad input\n");
@@ -43,8 +42,7 @@ int main(int argc, char **argv)
         return 0;
     }
     for (int i = 0; i < N_COMMANDS; i++)
-        if (!strcmp(argv[1], COMMANDS[i].name))
-            return COMMANDS[i].main(argc - 1, argv + 1);
+        if (!strcmp(argv[1], COMMANDS[i].name)) return COMMANDS[i].main(argc - 1, argv + 1);
     fprintf(stderr, "glidesim: unknown command '%s' (see glidesim --help)\n", argv[1]);
     return 2;
 }

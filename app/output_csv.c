@@ -7,16 +7,17 @@
 
 #include "../sim/constants.h"
 
-const char GS_CSV_HEADER[] =
-    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
-    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
-    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
-    "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
+const char GS_CSV_HEADER[] = "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
+                             "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
+                             "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
+                             "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
 
 static void put(FILE *f, double v, int last)
 {
-    if (isnan(v)) fputs("nan", f);
-    else fprintf(f, "%.9g", v);
+    if (isnan(v))
+        fputs("nan", f);
+    else
+        fprintf(f, "%.9g", v);
     fputc(last ? '\n' : ',', f);
 }
 

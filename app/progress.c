@@ -17,10 +17,14 @@ static double wall_s(void)
 
 void gs_progress_format_duration(double s, char *buf, size_t size)
 {
-    if (!isfinite(s) || s < 0) snprintf(buf, size, "?");
-    else if (s < 60) snprintf(buf, size, "%.1fs", s);
-    else if (s < 3600) snprintf(buf, size, "%dm%02ds", (int)(s / 60), (int)fmod(s, 60));
-    else snprintf(buf, size, "%dh%02dm", (int)(s / 3600), (int)fmod(s / 60, 60));
+    if (!isfinite(s) || s < 0)
+        snprintf(buf, size, "?");
+    else if (s < 60)
+        snprintf(buf, size, "%.1fs", s);
+    else if (s < 3600)
+        snprintf(buf, size, "%dm%02ds", (int)(s / 60), (int)fmod(s, 60));
+    else
+        snprintf(buf, size, "%dh%02dm", (int)(s / 3600), (int)fmod(s / 60, 60));
 }
 
 gs_progress gs_progress_make(const gs_progress_desc *desc)
@@ -59,8 +63,8 @@ static void print_bar(gs_progress *p, double now)
     rate_and_eta(p, now, &rate, &eta);
     char left[32];
     gs_progress_format_duration(eta, left, sizeof left);
-    fprintf(p->desc.stream, "\r%s [%s] %.0f/%.0f %s  %.1f %s/s  %s left \x1b[K", p->desc.label, bar,
-            p->done, p->desc.total, p->desc.unit, rate, p->desc.unit, left);
+    fprintf(p->desc.stream, "\r%s [%s] %.0f/%.0f %s  %.1f %s/s  %s left \x1b[K", p->desc.label, bar, p->done,
+            p->desc.total, p->desc.unit, rate, p->desc.unit, left);
     fflush(p->desc.stream);
 }
 
@@ -70,9 +74,8 @@ static void print_line(gs_progress *p, double now)
     rate_and_eta(p, now, &rate, &eta);
     char left[32];
     gs_progress_format_duration(eta, left, sizeof left);
-    fprintf(p->desc.stream, "%s: %.0f/%.0f %s (%.0f%%), %.1f %s/s, %s left\n", p->desc.label, p->done,
-            p->desc.total, p->desc.unit, p->desc.total > 0 ? 100.0 * p->done / p->desc.total : 0.0, rate,
-            p->desc.unit, left);
+    fprintf(p->desc.stream, "%s: %.0f/%.0f %s (%.0f%%), %.1f %s/s, %s left\n", p->desc.label, p->done, p->desc.total,
+            p->desc.unit, p->desc.total > 0 ? 100.0 * p->done / p->desc.total : 0.0, rate, p->desc.unit, left);
     fflush(p->desc.stream);
 }
 
@@ -85,8 +88,10 @@ void gs_progress_update(gs_progress *p, double done)
     if (now - p->last_print_wall_s < period) return;
     p->last_print_wall_s = now;
     p->printed = 1;
-    if (p->tty) print_bar(p, now);
-    else print_line(p, now);
+    if (p->tty)
+        print_bar(p, now);
+    else
+        print_line(p, now);
 }
 
 void gs_progress_finish(gs_progress *p, int ok)
@@ -100,8 +105,10 @@ void gs_progress_finish(gs_progress *p, int ok)
         print_bar(p, now);
         fputc('\n', p->desc.stream);
     }
-    if (ok) fprintf(p->desc.stream, "%s: done, %.0f %s in %s\n", p->desc.label, p->desc.total, p->desc.unit, took);
-    else fprintf(p->desc.stream, "%s: stopped at %.0f/%.0f %s after %s\n", p->desc.label, p->done,
-                 p->desc.total, p->desc.unit, took);
+    if (ok)
+        fprintf(p->desc.stream, "%s: done, %.0f %s in %s\n", p->desc.label, p->desc.total, p->desc.unit, took);
+    else
+        fprintf(p->desc.stream, "%s: stopped at %.0f/%.0f %s after %s\n", p->desc.label, p->done, p->desc.total,
+                p->desc.unit, took);
     fflush(p->desc.stream);
 }

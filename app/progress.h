@@ -8,13 +8,13 @@
 #include <stdio.h>
 
 typedef struct gs_progress_desc {
-    const char *label;          /* "run turning_B" */
-    const char *unit;           /* "s" (simulated), "frames"; NULL -> "" */
-    double total;               /* units when finished */
-    int quiet;                  /* 1: print nothing */
-    FILE *stream;               /* NULL -> stderr */
-    double line_period_s;       /* plain mode: wall seconds between lines; 0 -> 5 */
-    int force_plain;            /* 1: plain lines even on a terminal (tests) */
+    const char *label;    /* "run turning_B" */
+    const char *unit;     /* "s" (simulated), "frames"; NULL -> "" */
+    double total;         /* units when finished */
+    int quiet;            /* 1: print nothing */
+    FILE *stream;         /* NULL -> stderr */
+    double line_period_s; /* plain mode: wall seconds between lines; 0 -> 5 */
+    int force_plain;      /* 1: plain lines even on a terminal (tests) */
 } gs_progress_desc;
 
 typedef struct gs_progress {

@@ -9,8 +9,7 @@
 #include "output_summary.h"
 #include "run_outputs.h"
 
-int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
-                         gs_error *err)
+int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m, gs_error *err)
 {
     char path[1100];
     gs_atomic_file csv, summary;
@@ -33,7 +32,7 @@ int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *r
     }
     if (gs_atomic_commit(&csv, err)) goto fail;
     if (gs_atomic_commit(&summary, err)) {
-        unlink(csv.path);  /* a CSV without its summary would look like a finished run */
+        unlink(csv.path); /* a CSV without its summary would look like a finished run */
         goto fail;
     }
     /* a folder holds one run: an earlier diverged run's rows go */
@@ -65,6 +64,5 @@ void gs_run_outputs_write_partial(const char *dir, const gs_record *rec, int qui
         gs_atomic_abort(&af);
         return;
     }
-    if (!quiet)
-        fprintf(stderr, "glidesim: the rows up to t = %g s are in %s\n", rec->samples[rec->n - 1].t_s, path);
+    if (!quiet) fprintf(stderr, "glidesim: the rows up to t = %g s are in %s\n", rec->samples[rec->n - 1].t_s, path);
 }

@@ -13,8 +13,7 @@
 /* Writes both under temporary names and renames them when both are
  * complete, and removes a timeseries.partial.csv left by an earlier run.
  * 0, or -1 with err (kind GS_ERR_IO) and neither file changed. */
-int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
-                         gs_error *err);
+int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m, gs_error *err);
 
 /* What a diverged run got through, as DIR/timeseries.partial.csv — a name no
  * reader mistakes for a finished run — after removing an earlier run's

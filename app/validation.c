@@ -58,8 +58,10 @@ static int run_one(const char *scene_dir, const char *name, int seed, gs_metrics
     if (sim) {
         gs_record_init(rec);
         rc = gs_sim_run(sim, rec, NULL, NULL, err);
-        if (!rc) gs_metrics_compute(rec, gs_sim_get_desc(sim), m);
-        else gs_record_free(rec);
+        if (!rc)
+            gs_metrics_compute(rec, gs_sim_get_desc(sim), m);
+        else
+            gs_record_free(rec);
         gs_sim_free(sim);
     }
     gs_scene_free(&sc);
@@ -142,8 +144,8 @@ static void finish(gs_validation *v, const all_acc *a)
 }
 
 /* Runs one seed of every paper scene into a; counts the runs in *done. */
-static int run_seed(const char *scene_dir, int s, all_acc *a, gs_val_progress_fn progress, void *user,
-                    int *done, int total, gs_error *err)
+static int run_seed(const char *scene_dir, int s, all_acc *a, gs_val_progress_fn progress, void *user, int *done,
+                    int total, gs_error *err)
 {
     gs_metrics m;
     gs_record rec;
@@ -175,13 +177,13 @@ static int run_seed(const char *scene_dir, int s, all_acc *a, gs_val_progress_fn
     return 0;
 }
 
-int gs_validation_run(gs_validation *v, const char *scene_dir, int seeds, gs_val_progress_fn progress,
-                      void *user, gs_error *err)
+int gs_validation_run(gs_validation *v, const char *scene_dir, int seeds, gs_val_progress_fn progress, void *user,
+                      gs_error *err)
 {
     memset(v, 0, sizeof *v);
     if (seeds < 1 || seeds > GS_VAL_SEEDS_MAX)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "--seeds", "must be 1..%d", GS_VAL_SEEDS_MAX);
-    all_acc *a = calloc(1, sizeof *a);   /* ~50 KB of per-seed values */
+    all_acc *a = calloc(1, sizeof *a); /* ~50 KB of per-seed values */
     if (!a) return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
     v->seeds = seeds;
     int total = seeds * (1 + 2 * GS_VAL_CONDITIONS), done = 0, rc = 0;
@@ -205,11 +207,15 @@ static void cell(FILE *f, gs_val_stat s, const char *fmt)
 
 static void write_table6(const gs_validation *v, FILE *f)
 {
-    fprintf(f, "### Table 6: turning motion of the SG (rudder +20° for 0–100 s, −50° for 100–200 s)\n\n"
-               "Yaw rate in rad/s (the paper's column header says deg/s; see docs/model.md). "
-               "Ours: mean ± spread over %d seed%s; paper in brackets.\n\n", v->seeds, v->seeds == 1 ? "" : "s");
-    fprintf(f, "| cond. | rudder | u mean (m/s) | u std | r mean (rad/s) | r std | v mean (m/s) | v std | radius u/r (m) |\n"
-               "|---|---|---|---|---|---|---|---|---|\n");
+    fprintf(f,
+            "### Table 6: turning motion of the SG (rudder +20° for 0–100 s, −50° for 100–200 s)\n\n"
+            "Yaw rate in rad/s (the paper's column header says deg/s; see docs/model.md). "
+            "Ours: mean ± spread over %d seed%s; paper in brackets.\n\n",
+            v->seeds, v->seeds == 1 ? "" : "s");
+    fprintf(
+        f,
+        "| cond. | rudder | u mean (m/s) | u std | r mean (rad/s) | r std | v mean (m/s) | v std | radius u/r (m) |\n"
+        "|---|---|---|---|---|---|---|---|---|\n");
     for (int c = 0; c < GS_VAL_CONDITIONS; c++)
         for (int p = 0; p < GS_VAL_PHASES; p++) {
             const gs_val_turning *t = &v->turning[c][p];
@@ -230,8 +236,10 @@ static void write_table7(const gs_validation *v, FILE *f)
     fprintf(f, "\n### Table 7: heading control (PID on the SG heading, target 20°, 200 s)\n\n"
                "MAE over the whole run (0–200 s, including the initial turn from 0° to 20°); MV = mean "
                "|Δδ| per control sample (0.01 s). Paper in brackets.\n\n");
-    fprintf(f, "| cond. | SF MAE (deg) | SG MAE (deg) | rudder MV (deg) | SF / SG MAE for t ≥ %.0f s |\n"
-               "|---|---|---|---|---|\n", GS_METRICS_SETTLE_S);
+    fprintf(f,
+            "| cond. | SF MAE (deg) | SG MAE (deg) | rudder MV (deg) | SF / SG MAE for t ≥ %.0f s |\n"
+            "|---|---|---|---|---|\n",
+            GS_METRICS_SETTLE_S);
     for (int c = 0; c < GS_VAL_CONDITIONS; c++) {
         const gs_val_heading *h = &v->heading[c];
         fprintf(f, "| %c | %.2f ± %.2f [%.2f] | %.2f ± %.2f [%.2f] | %.4f ± %.4f [%.3f] | %.2f / %.2f |\n", COND[c],
@@ -250,12 +258,16 @@ static void write_derived(const gs_validation *v, FILE *f)
     fprintf(f, " %.3f |\n", GS_PAPER_LONGITUDINAL_U);
     fprintf(f, "| B/A speed ratio, rudder +20° | %.2f | %.2f |\n", B[0].u_mean.mean / A[0].u_mean.mean,
             GS_PAPER_TABLE6[1][0].u_mean / GS_PAPER_TABLE6[0][0].u_mean);
-    fprintf(f, "| turning radius +20°, A / B (m) | %.2f / %.2f | 2.84 / 2.99 |\n", A[0].radius_m.mean, B[0].radius_m.mean);
-    fprintf(f, "| turning radius −50°, A / B (m) | %.2f / %.2f | 1.87 / 1.87 |\n", A[1].radius_m.mean, B[1].radius_m.mean);
+    fprintf(f, "| turning radius +20°, A / B (m) | %.2f / %.2f | 2.84 / 2.99 |\n", A[0].radius_m.mean,
+            B[0].radius_m.mean);
+    fprintf(f, "| turning radius −50°, A / B (m) | %.2f / %.2f | 1.87 / 1.87 |\n", A[1].radius_m.mean,
+            B[1].radius_m.mean);
     for (int c = 0; c < GS_VAL_CONDITIONS; c++) {
         fprintf(f, "| trajectory centroid %c (ξ, η) (m) | (%+.1f, %+.1f) | %s |\n", COND[c],
                 v->centroid_north_m[c].mean, v->centroid_east_m[c].mean,
-                c == 2 ? "stretched along ξ" : c == 3 ? "stretched along η" : "near-circular loops");
+                c == 2   ? "stretched along ξ"
+                : c == 3 ? "stretched along η"
+                         : "near-circular loops");
     }
     for (int c = 0; c < GS_VAL_CONDITIONS; c++)
         fprintf(f, "| umbilical slack fraction / max tension, turning %c | %.2f / %.0f N | \"remains in tension\" |\n",

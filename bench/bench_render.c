@@ -39,18 +39,14 @@ int main(int argc, char **argv)
     const char *sets[32];
     int nsets = 0, msaa = 0;
     for (int i = 3; i + 1 < argc && nsets < 32; i += 2) {
-        if (!strcmp(argv[i], "--set"))
-            sets[nsets++] = argv[i + 1];
-        if (!strcmp(argv[i], "--msaa"))
-            msaa = atoi(argv[i + 1]);
+        if (!strcmp(argv[i], "--set")) sets[nsets++] = argv[i + 1];
+        if (!strcmp(argv[i], "--msaa")) msaa = atoi(argv[i + 1]);
     }
     gs_scene sc;
     gs_error err;
     memset(&err, 0, sizeof err);
-    if (gs_scene_load(&sc, scene, sets, nsets, &err))
-        die(&err);
-    if (seconds < sc.sim.duration_s)
-        sc.sim.duration_s = seconds;
+    if (gs_scene_load(&sc, scene, sets, nsets, &err)) die(&err);
+    if (seconds < sc.sim.duration_s) sc.sim.duration_s = seconds;
     gs_render_settings rs = sc.render;
     rs.start_s = rs.end_s = 0;
     int fps = rs.fps > 0 ? (int)rs.fps : 30;
@@ -58,8 +54,7 @@ int main(int argc, char **argv)
 
     /* 1. simulate once, keeping the state at every frame time */
     gs_sim *sim = gs_sim_make(&sc.sim, &err);
-    if (!sim)
-        die(&err);
+    if (!sim) die(&err);
     gs_sample *samples = calloc((size_t)nframes, sizeof *samples), prev, cur;
     gs_sim_sample(sim, &cur);
     prev = cur;
@@ -68,8 +63,7 @@ int main(int argc, char **argv)
         double t = (double)k / fps;
         while (cur.t_s < t - 1e-9 && !gs_sim_done(sim)) {
             prev = cur;
-            if (gs_sim_step(sim, &err))
-                die(&err);
+            if (gs_sim_step(sim, &err)) die(&err);
             gs_sim_sample(sim, &cur);
         }
         if (cur.t_s <= t + 1e-9)
@@ -81,58 +75,57 @@ int main(int argc, char **argv)
 
     /* 2. render alone */
     gs_render_desc rd;
-    if (gs_render_desc_from_settings(&rs, &sc.sim, &rd, &err))
-        die(&err);
+    if (gs_render_desc_from_settings(&rs, &sc.sim, &rd, &err)) die(&err);
     rd.title = sc.name;
     rd.msaa = msaa;
     gs_renderer *r = gs_renderer_make(&rd, &err);
-    if (!r)
-        die(&err);
+    if (!r) die(&err);
     size_t frame_bytes = (size_t)rd.width * (size_t)rd.height * 4;
     enum { KEEP = 60 };
     uint8_t *kept = malloc(frame_bytes * KEEP), *px = malloc(frame_bytes);
     double t_render = now();
     for (long k = 0; k < nframes; k++) {
-        if (gs_renderer_frame(r, gs_sim_get_wave_field(sim), &samples[k], px, &err))
-            die(&err);
-        if (k < KEEP)
-            memcpy(kept + (size_t)k * frame_bytes, px, frame_bytes);
+        if (gs_renderer_frame(r, gs_sim_get_wave_field(sim), &samples[k], px, &err)) die(&err);
+        if (k < KEEP) memcpy(kept + (size_t)k * frame_bytes, px, frame_bytes);
     }
     t_render = now() - t_render;
-    printf("renderer: %s | %s | MSAA %dx | sea %d x %d nodes\n", gs_renderer_gl_renderer(r),
-           gs_renderer_gl_version(r), gs_renderer_samples(r), rd.sea.nodes ? rd.sea.nodes : 181,
-           rd.sea.nodes ? rd.sea.nodes : 181);
+    printf("renderer: %s | %s | MSAA %dx | sea %d x %d nodes\n", gs_renderer_gl_renderer(r), gs_renderer_gl_version(r),
+           gs_renderer_samples(r), rd.sea.nodes ? rd.sea.nodes : 181, rd.sea.nodes ? rd.sea.nodes : 181);
     gs_renderer_free(r);
 
     /* 3. encode alone (the rendered frames, cycled) */
-    gs_video_desc vd = {.path = "/tmp/bench_render.mp4", .width = rd.width, .height = rd.height,
-                        .fps = fps, .codec = rs.codec, .crf = rs.crf, .preset = rs.preset};
+    gs_video_desc vd = {.path = "/tmp/bench_render.mp4",
+                        .width = rd.width,
+                        .height = rd.height,
+                        .fps = fps,
+                        .codec = rs.codec,
+                        .crf = rs.crf,
+                        .preset = rs.preset};
     gs_video_writer *w = gs_video_writer_open(&vd, &err);
-    if (!w)
-        die(&err);
+    if (!w) die(&err);
     long nkept = nframes < KEEP ? nframes : KEEP;
     double t_enc = now();
     for (long k = 0; k < nframes; k++)
-        if (gs_video_writer_write(w, kept + (size_t)(k % nkept) * frame_bytes, &err))
-            die(&err);
+        if (gs_video_writer_write(w, kept + (size_t)(k % nkept) * frame_bytes, &err)) die(&err);
     char codec[32];
     snprintf(codec, sizeof codec, "%s", gs_video_writer_codec(w));
-    if (gs_video_writer_close(w, 0, &err))
-        die(&err);
+    if (gs_video_writer_close(w, 0, &err)) die(&err);
     t_enc = now() - t_enc;
 
     /* 4. the whole pipeline, as `glidesim render` runs it */
     gs_record rec;
     gs_record_init(&rec);
-    gs_render_run_desc d = {.sim = &sc.sim, .settings = &rs, .title = sc.name,
-                            .video_path = "/tmp/bench_render_pipeline.mp4", .msaa = msaa};
+    gs_render_run_desc d = {.sim = &sc.sim,
+                            .settings = &rs,
+                            .title = sc.name,
+                            .video_path = "/tmp/bench_render_pipeline.mp4",
+                            .msaa = msaa};
     gs_render_run_result res;
-    if (gs_render_run(&d, &rec, &res, &err))
-        die(&err);
+    if (gs_render_run(&d, &rec, &res, &err)) die(&err);
     gs_record_free(&rec);
 
-    printf("scene %s, %ld frames %dx%d at %d fps (%.1f s of simulation)\n", scene, nframes, rd.width,
-           rd.height, fps, sc.sim.duration_s);
+    printf("scene %s, %ld frames %dx%d at %d fps (%.1f s of simulation)\n", scene, nframes, rd.width, rd.height, fps,
+           sc.sim.duration_s);
     printf("simulate only:   %7.1f s of sim per wall s\n", sc.sim.duration_s / t_sim);
     printf("render only:     %7.2f frames/s  (%.1f ms/frame)\n", nframes / t_render, 1e3 * t_render / nframes);
     printf("encode only:     %7.2f frames/s  (%s)\n", nframes / t_enc, codec);

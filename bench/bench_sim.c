@@ -59,8 +59,8 @@ static int bench(const char *path, int components, int repeats)
     qsort(run_s, (size_t)repeats, sizeof(double), cmp);
     qsort(make_s, (size_t)repeats, sizeof(double), cmp);
     double run = run_s[repeats / 2], make = make_s[repeats / 2];
-    printf("%-34s N=%4d  setup %7.1f ms  run %7.1f ms (min %.1f, max %.1f)  %9.0f steps/s  real-time x%.0f\n",
-           path, components, make * 1e3, run * 1e3, run_s[0] * 1e3, run_s[repeats - 1] * 1e3, steps / run,
+    printf("%-34s N=%4d  setup %7.1f ms  run %7.1f ms (min %.1f, max %.1f)  %9.0f steps/s  real-time x%.0f\n", path,
+           components, make * 1e3, run * 1e3, run_s[0] * 1e3, run_s[repeats - 1] * 1e3, steps / run,
            sc.sim.duration_s / (run + make));
     gs_scene_free(&sc);
     return 0;

@@ -36,10 +36,14 @@ double gs_pixel_distance(const uint8_t *p, const uint8_t *q)
 
 static int resolve_limits(const gs_compare_desc *d, long pixels, gs_compare_result *r, gs_error *err)
 {
-    if (d->threshold == GS_COMPARE_ANY_CHANGE) r->threshold = 0;
-    else if (d->threshold == 0) r->threshold = GS_COMPARE_DEFAULT_THRESHOLD;
-    else if (d->threshold > 0 && d->threshold <= 1) r->threshold = d->threshold;
-    else return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "threshold", "%g is not in 0..1", d->threshold);
+    if (d->threshold == GS_COMPARE_ANY_CHANGE)
+        r->threshold = 0;
+    else if (d->threshold == 0)
+        r->threshold = GS_COMPARE_DEFAULT_THRESHOLD;
+    else if (d->threshold > 0 && d->threshold <= 1)
+        r->threshold = d->threshold;
+    else
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "threshold", "%g is not in 0..1", d->threshold);
     if (d->max_diff_pixels < 0)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "max_diff_pixels", "%ld is negative", d->max_diff_pixels);
     if (!(d->max_diff_ratio >= 0 && d->max_diff_ratio <= 1))
@@ -50,8 +54,8 @@ static int resolve_limits(const gs_compare_desc *d, long pixels, gs_compare_resu
     long by_ratio = (long)floor(d->max_diff_ratio * (double)pixels);
     r->allowed_diff_pixels = d->max_diff_pixels > by_ratio ? d->max_diff_pixels : by_ratio;
     r->allowed_phash_distance = d->max_phash_distance == GS_COMPARE_PHASH_EQUAL ? 0
-                              : d->max_phash_distance == 0 ? GS_COMPARE_DEFAULT_PHASH_DISTANCE
-                              : d->max_phash_distance;
+                                : d->max_phash_distance == 0                    ? GS_COMPARE_DEFAULT_PHASH_DISTANCE
+                                                                                : d->max_phash_distance;
     return 0;
 }
 
@@ -128,8 +132,8 @@ static void compare_pixels(const gs_image *a, const gs_image *b, gs_compare_resu
     r->diff_ratio = (double)r->diff_pixels / (double)r->pixels;
 }
 
-int gs_image_compare(const gs_image *a, const gs_image *b, const gs_compare_desc *desc,
-                     gs_compare_result *out, gs_image *diff, gs_error *err)
+int gs_image_compare(const gs_image *a, const gs_image *b, const gs_compare_desc *desc, gs_compare_result *out,
+                     gs_image *diff, gs_error *err)
 {
     gs_compare_desc d = desc ? *desc : (gs_compare_desc){0};
     if (diff) diff->rgba = NULL, diff->width = diff->height = 0;
@@ -156,9 +160,9 @@ void gs_compare_explain(const gs_compare_result *r, char *buf, int size)
     buf[0] = '\0';
     if (r->diff_pixels > r->allowed_diff_pixels)
         n += snprintf(buf, (size_t)size, "%ld pixels differ beyond threshold %g (%ld allowed), in x %d..%d, y %d..%d",
-                      r->diff_pixels, r->threshold, r->allowed_diff_pixels,
-                      r->bbox_x0, r->bbox_x1, r->bbox_y0, r->bbox_y1);
+                      r->diff_pixels, r->threshold, r->allowed_diff_pixels, r->bbox_x0, r->bbox_x1, r->bbox_y0,
+                      r->bbox_y1);
     if (r->phash_distance > r->allowed_phash_distance && n < size)
-        snprintf(buf + n, (size_t)(size - n), "%sperceptual-hash distance %d > %d allowed",
-                 n ? "; " : "", r->phash_distance, r->allowed_phash_distance);
+        snprintf(buf + n, (size_t)(size - n), "%sperceptual-hash distance %d > %d allowed", n ? "; " : "",
+                 r->phash_distance, r->allowed_phash_distance);
 }

@@ -22,7 +22,7 @@
 #include "hash.h"
 #include "image.h"
 
-#define GS_COMPARE_DEFAULT_THRESHOLD 0.005
+#define GS_COMPARE_DEFAULT_THRESHOLD      0.005
 #define GS_COMPARE_DEFAULT_PHASH_DISTANCE 4
 /* threshold value meaning "every changed pixel counts" */
 #define GS_COMPARE_ANY_CHANGE (-1.0)
@@ -30,27 +30,27 @@
 #define GS_COMPARE_PHASH_EQUAL (-1)
 
 typedef struct gs_compare_desc {
-    double threshold;        /* per-pixel YIQ distance, (0,1]; 0 -> 0.005; GS_COMPARE_ANY_CHANGE */
-    long max_diff_pixels;    /* pixels allowed above threshold; 0 -> none */
-    double max_diff_ratio;   /* the same as a share of all pixels; the larger allowance wins */
-    int max_phash_distance;  /* 0 -> 4; GS_COMPARE_PHASH_EQUAL -> 0 */
+    double threshold;       /* per-pixel YIQ distance, (0,1]; 0 -> 0.005; GS_COMPARE_ANY_CHANGE */
+    long max_diff_pixels;   /* pixels allowed above threshold; 0 -> none */
+    double max_diff_ratio;  /* the same as a share of all pixels; the larger allowance wins */
+    int max_phash_distance; /* 0 -> 4; GS_COMPARE_PHASH_EQUAL -> 0 */
 } gs_compare_desc;
 
 typedef struct gs_compare_result {
     int width, height;
     long pixels;
-    bool identical;          /* every RGBA byte equal (so the exact hashes are too) */
-    long changed_pixels;     /* pixels whose RGBA differs at all */
-    long diff_pixels;        /* pixels whose YIQ distance exceeds the threshold */
-    double diff_ratio;       /* diff_pixels / pixels */
-    double max_distance;     /* largest YIQ distance, 0..1 */
-    int max_x, max_y;        /* where it is (-1 when identical) */
-    int max_channel_delta;   /* largest |difference| of one RGBA byte, 0..255 */
+    bool identical;                         /* every RGBA byte equal (so the exact hashes are too) */
+    long changed_pixels;                    /* pixels whose RGBA differs at all */
+    long diff_pixels;                       /* pixels whose YIQ distance exceeds the threshold */
+    double diff_ratio;                      /* diff_pixels / pixels */
+    double max_distance;                    /* largest YIQ distance, 0..1 */
+    int max_x, max_y;                       /* where it is (-1 when identical) */
+    int max_channel_delta;                  /* largest |difference| of one RGBA byte, 0..255 */
     int bbox_x0, bbox_y0, bbox_x1, bbox_y1; /* inclusive box of the diff pixels; -1 when none */
     uint64_t phash_a, phash_b;
     int phash_distance;
     /* the limits applied (defaults resolved) and the verdict */
-    double threshold;        /* 0 for "any change" */
+    double threshold; /* 0 for "any change" */
     long allowed_diff_pixels;
     int allowed_phash_distance;
     bool pass;
@@ -60,8 +60,8 @@ typedef struct gs_compare_result {
  * with gs_image_free): b faded to light grey, sub-threshold changes in light
  * blue, pixels above threshold from yellow (just over) to red (far over).
  * Different sizes or bad limits: -1, GS_ERR_INPUT. */
-int gs_image_compare(const gs_image *a, const gs_image *b, const gs_compare_desc *desc,
-                     gs_compare_result *out, gs_image *diff, gs_error *err);
+int gs_image_compare(const gs_image *a, const gs_image *b, const gs_compare_desc *desc, gs_compare_result *out,
+                     gs_image *diff, gs_error *err);
 
 /* YIQ distance of two RGBA pixels, sqrt(delta / 35215) in 0..1. */
 double gs_pixel_distance(const uint8_t *p, const uint8_t *q);

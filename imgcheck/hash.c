@@ -10,8 +10,8 @@
 
 #include "detmath.h"
 
-#define PHASH_N 32    /* side of the reduced luma image */
-#define PHASH_K 8     /* side of the low-frequency block kept */
+#define PHASH_N 32 /* side of the reduced luma image */
+#define PHASH_K 8  /* side of the low-frequency block kept */
 
 gs_exact_hash gs_image_exact_hash(const gs_image *img)
 {
@@ -72,10 +72,7 @@ static int parse_hex_bytes(const char *s, const char *prefix, uint8_t *b, int n)
 
 void gs_exact_hash_hex(gs_exact_hash h, char out[33]) { hex_bytes(h.bytes, 16, out); }
 
-int gs_exact_hash_equal(gs_exact_hash a, gs_exact_hash b)
-{
-    return memcmp(a.bytes, b.bytes, sizeof a.bytes) == 0;
-}
+int gs_exact_hash_equal(gs_exact_hash a, gs_exact_hash b) { return memcmp(a.bytes, b.bytes, sizeof a.bytes) == 0; }
 
 int gs_exact_hash_parse(const char *s, gs_exact_hash *out)
 {

@@ -20,10 +20,10 @@
 #include "image.h"
 
 #define GS_EXACT_HASH_NAME "xxh3-128"
-#define GS_PHASH_NAME "phash"
+#define GS_PHASH_NAME      "phash"
 
 typedef struct gs_exact_hash {
-    uint8_t bytes[16];   /* canonical (big-endian) XXH128 digest */
+    uint8_t bytes[16]; /* canonical (big-endian) XXH128 digest */
 } gs_exact_hash;
 
 gs_exact_hash gs_image_exact_hash(const gs_image *img);

@@ -17,13 +17,11 @@ int gs_image_make(gs_image *img, int width, int height, gs_error *err)
     img->width = img->height = 0;
     img->rgba = NULL;
     if (width <= 0 || height <= 0 || (long)width * height > GS_IMAGE_MAX_PIXELS)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL,
-                            "image size %dx%d out of range (at most %ld pixels)",
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL, "image size %dx%d out of range (at most %ld pixels)",
                             width, height, GS_IMAGE_MAX_PIXELS);
     img->rgba = calloc((size_t)width * (size_t)height, 4);
     if (!img->rgba)
-        return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for a %dx%d image",
-                            width, height);
+        return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for a %dx%d image", width, height);
     img->width = width;
     img->height = height;
     return 0;
@@ -101,13 +99,11 @@ static int png_decode(png_io *io, gs_image *img, const char *path, gs_error *err
     png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
     if (w == 0 || h == 0 || (double)w * (double)h > (double)GS_IMAGE_MAX_PIXELS) {
         png_destroy_read_struct(&png, &info, NULL);
-        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL,
-                            "PNG is %lux%lu, larger than the %ld pixels accepted",
+        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "PNG is %lux%lu, larger than the %ld pixels accepted",
                             (unsigned long)w, (unsigned long)h, GS_IMAGE_MAX_PIXELS);
     }
     png_request_rgba8(png, info);
-    if (png_get_rowbytes(png, info) != (size_t)w * 4)
-        png_error(png, "unexpected row size after conversion to RGBA8");
+    if (png_get_rowbytes(png, info) != (size_t)w * 4) png_error(png, "unexpected row size after conversion to RGBA8");
     io->pixels = malloc((size_t)w * h * 4);
     io->rows = malloc(sizeof(png_bytep) * h);
     if (!io->pixels || !io->rows) png_error(png, "out of memory");
@@ -129,8 +125,7 @@ int gs_image_load_png(gs_image *img, const char *path, gs_error *err)
     png_io io;
     memset(&io, 0, sizeof io);
     io.file = fopen(path, "rb");
-    if (!io.file)
-        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot open: %s", strerror(errno));
+    if (!io.file) return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot open: %s", strerror(errno));
     unsigned char sig[8];
     size_t n = fread(sig, 1, sizeof sig, io.file);
     int rc;
@@ -170,8 +165,8 @@ static int png_encode(png_io *io, const gs_image *img, const gs_png_write_desc *
     if (d->filters) png_set_filter(png, PNG_FILTER_TYPE_BASE, d->filters);
     png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
                  d->drop_alpha ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
-                 d->interlace ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+                 d->interlace ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
+                 PNG_FILTER_TYPE_BASE);
     png_write_info(png, info);
     if (d->drop_alpha) png_set_filler(png, 0, PNG_FILLER_AFTER); /* strips the 4th byte */
     io->rows = malloc(sizeof(png_bytep) * (size_t)img->height);
@@ -183,8 +178,7 @@ static int png_encode(png_io *io, const gs_image *img, const gs_png_write_desc *
     return 0;
 }
 
-int gs_image_save_png(const gs_image *img, const char *path, const gs_png_write_desc *desc,
-                      gs_error *err)
+int gs_image_save_png(const gs_image *img, const char *path, const gs_png_write_desc *desc, gs_error *err)
 {
     gs_png_write_desc d = desc ? *desc : (gs_png_write_desc){0};
     if (d.zlib_level < 0 || d.zlib_level > 9)
@@ -198,8 +192,7 @@ int gs_image_save_png(const gs_image *img, const char *path, const gs_png_write_
     png_io io;
     memset(&io, 0, sizeof io);
     io.file = fopen(tmp, "wb");
-    if (!io.file)
-        return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "cannot create %s: %s", tmp, strerror(errno));
+    if (!io.file) return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "cannot create %s: %s", tmp, strerror(errno));
     int rc = png_encode(&io, img, &d);
     free(io.rows);
     if (fclose(io.file) != 0 && rc == 0) {

@@ -14,7 +14,7 @@
 
 typedef struct gs_image {
     int width, height;
-    uint8_t *rgba;   /* width * height * 4 bytes, rows top to bottom */
+    uint8_t *rgba; /* width * height * 4 bytes, rows top to bottom */
 } gs_image;
 
 /* Largest image accepted (pixels), so width*height*4 stays far from overflow. */
@@ -37,15 +37,14 @@ int gs_image_load_png(gs_image *img, const char *path, gs_error *err);
 /* How to encode; zero fields mean libpng's defaults. Different settings give
  * different bytes for the same pixels, which the tests rely on. */
 typedef struct gs_png_write_desc {
-    int zlib_level;     /* 1..9; 0 -> libpng default */
-    int filters;        /* PNG_FILTER_* mask (png.h); 0 -> libpng's adaptive choice */
-    bool drop_alpha;    /* write RGB (only when every alpha is 255) */
-    bool interlace;     /* Adam7 */
+    int zlib_level;  /* 1..9; 0 -> libpng default */
+    int filters;     /* PNG_FILTER_* mask (png.h); 0 -> libpng's adaptive choice */
+    bool drop_alpha; /* write RGB (only when every alpha is 255) */
+    bool interlace;  /* Adam7 */
 } gs_png_write_desc;
 
 /* Writes to "<path>.tmp.<pid>" and renames, so a failed write leaves no
  * half-written file. desc may be NULL. GS_ERR_IO on failure. */
-int gs_image_save_png(const gs_image *img, const char *path,
-                      const gs_png_write_desc *desc, gs_error *err);
+int gs_image_save_png(const gs_image *img, const char *path, const gs_png_write_desc *desc, gs_error *err);
 
 #endif

@@ -13,16 +13,16 @@
 #include "ticks.h"
 
 #define FONT_FAMILY "DejaVu Sans"
-#define PI 3.14159265358979323846
+#define PI          3.14159265358979323846
 
 static const gs_rgb PALETTE[] = {
-    {0.000, 0.447, 0.698},   /* blue #0072B2 */
-    {0.835, 0.369, 0.000},   /* vermillion #D55E00 */
-    {0.000, 0.620, 0.451},   /* bluish green #009E73 */
-    {0.800, 0.475, 0.655},   /* reddish purple #CC79A7 */
-    {0.902, 0.624, 0.000},   /* orange #E69F00 */
-    {0.337, 0.706, 0.914},   /* sky blue #56B4E9 */
-    {0.000, 0.000, 0.000},   /* black */
+    {0.000, 0.447, 0.698}, /* blue #0072B2 */
+    {0.835, 0.369, 0.000}, /* vermillion #D55E00 */
+    {0.000, 0.620, 0.451}, /* bluish green #009E73 */
+    {0.800, 0.475, 0.655}, /* reddish purple #CC79A7 */
+    {0.902, 0.624, 0.000}, /* orange #E69F00 */
+    {0.337, 0.706, 0.914}, /* sky blue #56B4E9 */
+    {0.000, 0.000, 0.000}, /* black */
 };
 
 gs_rgb gs_chart_palette(int i)
@@ -31,10 +31,13 @@ gs_rgb gs_chart_palette(int i)
     return PALETTE[((i % n) + n) % n];
 }
 
-gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, size_t n,
-                               size_t n_fit, gs_line_style style, int is_data)
+gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, size_t n, size_t n_fit,
+                               gs_line_style style, int is_data)
 {
-    if (ch->n_series >= GS_CHART_SERIES_MAX) { ch->overflow = 1; return NULL; }
+    if (ch->n_series >= GS_CHART_SERIES_MAX) {
+        ch->overflow = 1;
+        return NULL;
+    }
     gs_series *s = &ch->series[ch->n_series++];
     s->x = x;
     s->y = y;
@@ -47,7 +50,10 @@ gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, s
 
 void gs_chart_add_legend(gs_chart *ch, const char *markup, gs_line_style style)
 {
-    if (ch->n_legend >= GS_CHART_LEGEND_MAX) { ch->overflow = 1; return; }
+    if (ch->n_legend >= GS_CHART_LEGEND_MAX) {
+        ch->overflow = 1;
+        return;
+    }
     gs_legend_entry *e = &ch->legend[ch->n_legend++];
     snprintf(e->markup, sizeof e->markup, "%s", markup);
     e->style = style;
@@ -55,7 +61,10 @@ void gs_chart_add_legend(gs_chart *ch, const char *markup, gs_line_style style)
 
 void gs_chart_add_note(gs_chart *ch, double x, double y, const char *markup)
 {
-    if (ch->n_notes >= GS_CHART_NOTES_MAX) { ch->overflow = 1; return; }
+    if (ch->n_notes >= GS_CHART_NOTES_MAX) {
+        ch->overflow = 1;
+        return;
+    }
     gs_note *n = &ch->notes[ch->n_notes++];
     n->x = x;
     n->y = y;
@@ -64,7 +73,9 @@ void gs_chart_add_note(gs_chart *ch, double x, double y, const char *markup)
 
 /* ---- text ---------------------------------------------------------------- */
 
-typedef struct gs_box { double x, y, w, h; } gs_box;
+typedef struct gs_box {
+    double x, y, w, h;
+} gs_box;
 
 typedef struct chart_ctx {
     const gs_chart *ch;
@@ -74,14 +85,14 @@ typedef struct chart_ctx {
     gs_plot_info *info;
     double font_pt;
     /* layout results */
-    double ax, ay, aw, ah;              /* plot area */
+    double ax, ay, aw, ah; /* plot area */
     double xmin, xmax, ymin, ymax;
     gs_ticks xt, yt;
-    double extra_top;                   /* room above the plot area for an outside legend */
+    double extra_top; /* room above the plot area for an outside legend */
     int legend_outside;
-    gs_box notes[GS_CHART_NOTES_MAX];   /* where each note's text goes (notes_place) */
-    int notes_numbered;                 /* notes drawn as numbers, keyed in the legend */
-    int notes_decided;                  /* the first layout chose labels or numbers */
+    gs_box notes[GS_CHART_NOTES_MAX]; /* where each note's text goes (notes_place) */
+    int notes_numbered;               /* notes drawn as numbers, keyed in the legend */
+    int notes_decided;                /* the first layout chose labels or numbers */
 } chart_ctx;
 
 /* Unhinted metrics at 72 dpi: one pango point is one drawing unit, and the
@@ -130,8 +141,7 @@ static void text_size(chart_ctx *c, const char *markup, double scale, double *w,
     g_object_unref(l);
 }
 
-static void record_text(chart_ctx *c, PangoLayout *l, const char *role, double x, double y,
-                        double w, double h)
+static void record_text(chart_ctx *c, PangoLayout *l, const char *role, double x, double y, double w, double h)
 {
     gs_plot_info *in = c->info;
     if (!in || in->n_texts >= GS_PLOT_TEXTS_MAX) return;
@@ -146,8 +156,8 @@ static void record_text(chart_ctx *c, PangoLayout *l, const char *role, double x
 
 /* Draws markup with its box anchored at (x, y): fx, fy in 0..1 pick the
  * anchor point inside the box (0,0 top left). rotate: 90 deg counter-clockwise. */
-static void text_draw(chart_ctx *c, const char *markup, double scale, double x, double y,
-                      double fx, double fy, int rotate, const char *role)
+static void text_draw(chart_ctx *c, const char *markup, double scale, double x, double y, double fx, double fy,
+                      int rotate, const char *role)
 {
     PangoLayout *l = text_layout(c, markup, scale);
     PangoRectangle log;
@@ -225,11 +235,16 @@ static void fit_equal(chart_ctx *c, double x0, double x1, double y0, double y1)
 {
     double padx = CHART_DATA_PAD_FRAC * fmax(x1 - x0, y1 - y0), pady = padx;
     if (padx <= 0) padx = pady = 1.0;
-    x0 -= padx; x1 += padx; y0 -= pady; y1 += pady;
-    double k = fmax((x1 - x0) / c->aw, (y1 - y0) / c->ah);    /* data units per pt */
+    x0 -= padx;
+    x1 += padx;
+    y0 -= pady;
+    y1 += pady;
+    double k = fmax((x1 - x0) / c->aw, (y1 - y0) / c->ah); /* data units per pt */
     double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
-    c->xmin = xm - 0.5 * k * c->aw; c->xmax = xm + 0.5 * k * c->aw;
-    c->ymin = ym - 0.5 * k * c->ah; c->ymax = ym + 0.5 * k * c->ah;
+    c->xmin = xm - 0.5 * k * c->aw;
+    c->xmax = xm + 0.5 * k * c->aw;
+    c->ymin = ym - 0.5 * k * c->ah;
+    c->ymax = ym + 0.5 * k * c->ah;
     int mx = clampi((int)(c->aw / (5.0 * c->font_pt)), 3, 10), my = clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10);
     /* one step for both axes (square grid cells), the smallest nice one
      * that crowds neither; the limits are fixed, so count steps inside them */
@@ -315,9 +330,9 @@ static double note_spot(const chart_ctx *c, const note_scene *sc, int i, const g
     double f = c->font_pt, gap = 0.25 * f, w = sc->w[i], h = sc->h[i], px = sc->px[i], py = sc->py[i];
     double best_cost = INFINITY;
     for (int row = -6; row <= 6; row++) {
-        double top = row < 0 ? py - 0.6 * f - h - (-row - 1) * (h + gap)
-                   : row == 0 ? py - 0.5 * h
-                   : py + 0.6 * f + (row - 1) * (h + gap);
+        double top = row < 0    ? py - 0.6 * f - h - (-row - 1) * (h + gap)
+                     : row == 0 ? py - 0.5 * h
+                                : py + 0.6 * f + (row - 1) * (h + gap);
         for (int col = -12; col <= 12; col++) {
             gs_box b = {px - 0.5 * w + col * 0.25 * w, top, w, h};
             const gs_box *a = &sc->area;
@@ -329,7 +344,10 @@ static double note_spot(const chart_ctx *c, const note_scene *sc, int i, const g
             /* a label nearer another note's point than its own reads as
              * that point's label; a leader through another label is a tangle */
             for (int k = 0; k < sc->n; k++)
-                if (k != i && point_box_dist(sc->px[k], sc->py[k], b) < own) { cost += 6.0 * f; break; }
+                if (k != i && point_box_dist(sc->px[k], sc->py[k], b) < own) {
+                    cost += 6.0 * f;
+                    break;
+                }
             double qx, qy;
             leader_end(px, py, b, &qx, &qy);
             /* a leader across another marker points at the wrong one */
@@ -396,16 +414,24 @@ static int next_order(int *a, int n)
     if (i < 0) return 0;
     int j = n - 1;
     while (a[j] <= a[i]) j--;
-    int t = a[i]; a[i] = a[j]; a[j] = t;
-    for (int l = i + 1, r = n - 1; l < r; l++, r--) { t = a[l]; a[l] = a[r]; a[r] = t; }
+    int t = a[i];
+    a[i] = a[j];
+    a[j] = t;
+    for (int l = i + 1, r = n - 1; l < r; l++, r--) {
+        t = a[l];
+        a[l] = a[r];
+        a[r] = t;
+    }
     return 1;
 }
 
 /* A note's text on the plot: its markup, or its number in numbered mode. */
 static void note_text(const chart_ctx *c, int i, char *buf, size_t size)
 {
-    if (c->notes_numbered) snprintf(buf, size, "%d", i + 1);
-    else snprintf(buf, size, "%s", c->ch->notes[i].markup);
+    if (c->notes_numbered)
+        snprintf(buf, size, "%d", i + 1);
+    else
+        snprintf(buf, size, "%s", c->ch->notes[i].markup);
 }
 
 /* The best placement of the notes as they are drawn now (labels or
@@ -490,7 +516,9 @@ static int layout(chart_ctx *c, double width, double height, double extra_top)
     if (data_bounds(ch, &x0, &x1, &y0, &y1)) return -1;
     double f = c->font_pt, pad = 0.5 * f, tick = 0.4 * f, w;
     double title_h = 0, xl_h = 0, yl_h = 0, tick_h;
-    if (ch->title) { text_size(c, ch->title, 1.15, &w, &title_h); }
+    if (ch->title) {
+        text_size(c, ch->title, 1.15, &w, &title_h);
+    }
     text_size(c, ch->xlabel, 1.0, &w, &xl_h);
     text_size(c, ch->ylabel, 1.0, &w, &yl_h);
     text_size(c, "0123456789", 1.0, &w, &tick_h);
@@ -507,18 +535,17 @@ static int layout(chart_ctx *c, double width, double height, double extra_top)
         c->aw = width - left - right;
         c->ah = height - top - bottom;
         if (c->aw < 4 * f || c->ah < 4 * f) return -1;
-        if (ch->equal_aspect) fit_equal(c, x0, x1, y0, y1);
-        else fit_free(c, x0, x1, y0, y1);
+        if (ch->equal_aspect)
+            fit_equal(c, x0, x1, y0, y1);
+        else
+            fit_free(c, x0, x1, y0, y1);
         ylab_w = max_label_width(c, &c->yt);
     }
     notes_place(c);
     return 0;
 }
 
-static double map_x(const chart_ctx *c, double x)
-{
-    return c->ax + (x - c->xmin) / (c->xmax - c->xmin) * c->aw;
-}
+static double map_x(const chart_ctx *c, double x) { return c->ax + (x - c->xmin) / (c->xmax - c->xmin) * c->aw; }
 
 static double map_y(const chart_ctx *c, double y)
 {
@@ -534,10 +561,16 @@ static void set_dash(cairo_t *cr, gs_dash dash, double lw)
     static const double DASHED[] = {3.7, 1.6}, LONG[] = {6.4, 2.4}, DOTTED[] = {1.0, 1.65};
     const double *pat = NULL;
     double d[2];
-    if (dash == GS_DASH_DASHED) pat = DASHED;
-    else if (dash == GS_DASH_LONG) pat = LONG;
-    else if (dash == GS_DASH_DOTTED) pat = DOTTED;
-    if (!pat) { cairo_set_dash(cr, NULL, 0, 0); return; }
+    if (dash == GS_DASH_DASHED)
+        pat = DASHED;
+    else if (dash == GS_DASH_LONG)
+        pat = LONG;
+    else if (dash == GS_DASH_DOTTED)
+        pat = DOTTED;
+    if (!pat) {
+        cairo_set_dash(cr, NULL, 0, 0);
+        return;
+    }
     double s = lw < 0.8 ? 0.8 : lw;
     d[0] = pat[0] * s;
     d[1] = pat[1] * s;
@@ -548,10 +581,14 @@ static void draw_marker(cairo_t *cr, gs_line_style st, double x, double y)
 {
     double r = 0.5 * (st.marker_pt > 0 ? st.marker_pt : 5.0);
     cairo_new_path(cr);
-    if (st.marker == GS_MARK_SQUARE) cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
-    else cairo_arc(cr, x, y, r, 0, 2 * PI);
-    if (st.marker == GS_MARK_OPEN_CIRCLE) cairo_set_source_rgb(cr, 1, 1, 1);
-    else cairo_set_source_rgb(cr, st.color.r, st.color.g, st.color.b);
+    if (st.marker == GS_MARK_SQUARE)
+        cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+    else
+        cairo_arc(cr, x, y, r, 0, 2 * PI);
+    if (st.marker == GS_MARK_OPEN_CIRCLE)
+        cairo_set_source_rgb(cr, 1, 1, 1);
+    else
+        cairo_set_source_rgb(cr, st.color.r, st.color.g, st.color.b);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 0.6);
@@ -567,10 +604,15 @@ static void draw_series(chart_ctx *c, const gs_series *s)
         cairo_new_path(cr);
         int pen = 0;
         for (size_t i = 0; i < s->n; i++) {
-            if (!isfinite(s->x[i]) || !isfinite(s->y[i])) { pen = 0; continue; }
+            if (!isfinite(s->x[i]) || !isfinite(s->y[i])) {
+                pen = 0;
+                continue;
+            }
             double px = map_x(c, s->x[i]), py = map_y(c, s->y[i]);
-            if (pen) cairo_line_to(cr, px, py);
-            else cairo_move_to(cr, px, py);
+            if (pen)
+                cairo_line_to(cr, px, py);
+            else
+                cairo_move_to(cr, px, py);
             pen = 1;
         }
         cairo_set_source_rgb(cr, st->color.r, st->color.g, st->color.b);
@@ -583,8 +625,7 @@ static void draw_series(chart_ctx *c, const gs_series *s)
     }
     if (st->marker != GS_MARK_NONE)
         for (size_t i = 0; i < s->n; i++)
-            if (isfinite(s->x[i]) && isfinite(s->y[i]))
-                draw_marker(cr, *st, map_x(c, s->x[i]), map_y(c, s->y[i]));
+            if (isfinite(s->x[i]) && isfinite(s->y[i])) draw_marker(cr, *st, map_x(c, s->x[i]), map_y(c, s->y[i]));
 }
 
 static void draw_grid(chart_ctx *c)
@@ -640,10 +681,10 @@ static void draw_axes(chart_ctx *c)
     }
     double th, tw;
     text_size(c, "0", 1.0, &tw, &th);
-    text_draw(c, c->ch->xlabel, 1.0, c->ax + 0.5 * c->aw, c->ay + c->ah + tick + 0.3 * f + th + 0.5 * f,
-              0.5, 0, 0, "xlabel");
-    text_draw(c, c->ch->ylabel, 1.0, c->ax - tick - 0.3 * f - ymax_label_w - 0.5 * f, c->ay + 0.5 * c->ah,
-              0.5, 1, 1, "ylabel");
+    text_draw(c, c->ch->xlabel, 1.0, c->ax + 0.5 * c->aw, c->ay + c->ah + tick + 0.3 * f + th + 0.5 * f, 0.5, 0, 0,
+              "xlabel");
+    text_draw(c, c->ch->ylabel, 1.0, c->ax - tick - 0.3 * f - ymax_label_w - 0.5 * f, c->ay + 0.5 * c->ah, 0.5, 1, 1,
+              "ylabel");
     if (c->ch->title)
         text_draw(c, c->ch->title, 1.15, c->ax + 0.5 * c->aw, c->ay - c->extra_top - 0.75 * f, 0.5, 1, 0, "title");
 }
@@ -662,7 +703,7 @@ static void draw_notes(chart_ctx *c)
             double qx, qy;
             leader_end(px, py, b, &qx, &qy);
             double dx = qx - px, dy = qy - py, d = sqrt(dx * dx + dy * dy);
-            double r = 0.45 * f;        /* start outside the marker */
+            double r = 0.45 * f; /* start outside the marker */
             cairo_new_path(cr);
             cairo_move_to(cr, px + dx / d * r, py + dy / d * r);
             cairo_line_to(cr, qx - dx / d * 0.15 * f, qy - dy / d * 0.15 * f);
@@ -685,10 +726,7 @@ static void draw_notes(chart_ctx *c)
 
 /* Legend entries: the chart's own, then (numbered notes) one key row per
  * note, whose swatch is the note's number. */
-static int legend_n(const chart_ctx *c)
-{
-    return c->ch->n_legend + (c->notes_numbered ? c->ch->n_notes : 0);
-}
+static int legend_n(const chart_ctx *c) { return c->ch->n_legend + (c->notes_numbered ? c->ch->n_notes : 0); }
 
 static const char *legend_markup(const chart_ctx *c, int i)
 {
@@ -744,8 +782,13 @@ static int segment_hits_box(double px, double py, double qx, double qy, double b
             continue;
         }
         double r = q[i] / p[i];
-        if (p[i] < 0) { if (r > t1) return 0; if (r > t0) t0 = r; }
-        else { if (r < t0) return 0; if (r < t1) t1 = r; }
+        if (p[i] < 0) {
+            if (r > t1) return 0;
+            if (r > t0) t0 = r;
+        } else {
+            if (r < t0) return 0;
+            if (r < t1) t1 = r;
+        }
     }
     return 1;
 }
@@ -762,10 +805,15 @@ static long points_in_box(chart_ctx *c, double bx, double by, double bw, double 
         /* all points the axes fit, drawn or not yet: a video inset's legend
          * then keeps its place from the first frame to the last */
         for (size_t i = 0; i < se->n_fit; i++) {
-            if (!isfinite(se->x[i]) || !isfinite(se->y[i])) { pen = 0; continue; }
+            if (!isfinite(se->x[i]) || !isfinite(se->y[i])) {
+                pen = 0;
+                continue;
+            }
             double px = map_x(c, se->x[i]), py = map_y(c, se->y[i]);
-            if (se->style.width_pt > 0 && pen) count += segment_hits_box(lx, ly, px, py, bx, by, bw, bh);
-            else if (px >= bx && px <= bx + bw && py >= by && py <= by + bh) count++;
+            if (se->style.width_pt > 0 && pen)
+                count += segment_hits_box(lx, ly, px, py, bx, by, bw, bh);
+            else if (px >= bx && px <= bx + bw && py >= by && py <= by + bh)
+                count++;
             lx = px;
             ly = py;
             pen = 1;
@@ -828,7 +876,10 @@ static int outside_rows(chart_ctx *c, const legend_geom *g)
     double x = 0;
     for (int i = 0; i < legend_n(c); i++) {
         double w = entry_width(c, g, i);
-        if (x > 0 && x + w > c->aw) { rows++; x = 0; }
+        if (x > 0 && x + w > c->aw) {
+            rows++;
+            x = 0;
+        }
         x += w;
     }
     return rows;
@@ -843,7 +894,10 @@ static void draw_legend_outside(chart_ctx *c, const legend_geom *g)
     int row = 0;
     for (int i = 0; i < legend_n(c); i++) {
         double w = entry_width(c, g, i);
-        if (x > 0 && x + w > c->aw) { row++; x = 0; }
+        if (x > 0 && x + w > c->aw) {
+            row++;
+            x = 0;
+        }
         double yc = y0 + (row + 0.5) * g->row_h, bx = c->ax + x;
         legend_entry_swatch(c, i, bx, yc, g->swatch);
         text_draw(c, legend_markup(c, i), 1.0, bx + g->swatch + g->gap, yc, 0, 0.5, 0, "legend");
@@ -937,8 +991,14 @@ int gs_chart_draw(const gs_chart *ch, cairo_t *cr, double width, double height, 
         draw_axes(&c);
         draw_legend(&c);
         if (info) {
-            info->area_x = c.ax; info->area_y = c.ay; info->area_w = c.aw; info->area_h = c.ah;
-            info->xmin = c.xmin; info->xmax = c.xmax; info->ymin = c.ymin; info->ymax = c.ymax;
+            info->area_x = c.ax;
+            info->area_y = c.ay;
+            info->area_w = c.aw;
+            info->area_h = c.ah;
+            info->xmin = c.xmin;
+            info->xmax = c.xmax;
+            info->ymin = c.ymin;
+            info->ymax = c.ymax;
             info->y_down = ch->y_down;
         }
     }

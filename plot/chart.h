@@ -11,29 +11,31 @@
 
 #include "plot.h"
 
-#define GS_CHART_SERIES_MAX 192     /* vertical with 8 runs needs 8 x 17 */
+#define GS_CHART_SERIES_MAX 192 /* vertical with 8 runs needs 8 x 17 */
 #define GS_CHART_LEGEND_MAX 24
-#define GS_CHART_NOTES_MAX 16
+#define GS_CHART_NOTES_MAX  16
 
 typedef enum gs_dash { GS_DASH_SOLID = 0, GS_DASH_DASHED, GS_DASH_LONG, GS_DASH_DOTTED } gs_dash;
 typedef enum gs_marker { GS_MARK_NONE = 0, GS_MARK_CIRCLE, GS_MARK_SQUARE, GS_MARK_OPEN_CIRCLE } gs_marker;
 
-typedef struct gs_rgb { double r, g, b; } gs_rgb;
+typedef struct gs_rgb {
+    double r, g, b;
+} gs_rgb;
 
 typedef struct gs_line_style {
     gs_rgb color;
-    double width_pt;            /* 0: no line (markers only) */
+    double width_pt; /* 0: no line (markers only) */
     gs_dash dash;
-    gs_marker marker;           /* drawn at every point */
-    double marker_pt;           /* marker diameter */
+    gs_marker marker; /* drawn at every point */
+    double marker_pt; /* marker diameter */
 } gs_line_style;
 
 typedef struct gs_series {
-    const double *x, *y;        /* stride-1 arrays */
-    size_t n;                   /* points drawn */
-    size_t n_fit;               /* points the axes must contain (>= n) */
+    const double *x, *y; /* stride-1 arrays */
+    size_t n;            /* points drawn */
+    size_t n_fit;        /* points the axes must contain (>= n) */
     gs_line_style style;
-    int is_data;                /* counts as a data path in gs_plot_info */
+    int is_data; /* counts as a data path in gs_plot_info */
 } gs_series;
 
 typedef struct gs_legend_entry {
@@ -42,20 +44,20 @@ typedef struct gs_legend_entry {
 } gs_legend_entry;
 
 typedef struct gs_note {
-    double x, y;                /* data units */
+    double x, y; /* data units */
     char markup[64];
 } gs_note;
 
 typedef struct gs_chart {
-    const char *title;          /* plain text or NULL */
-    char xlabel[128], ylabel[128];  /* pango markup */
-    int equal_aspect;           /* one data unit is the same length on both axes */
-    int y_down;                 /* ymin at the top (depth) */
-    int x_tight;                /* x limits at the data (time axes) rather than the ticks */
-    double x_pad_frac;          /* with x_tight: margin each side, as a fraction of the span */
+    const char *title;             /* plain text or NULL */
+    char xlabel[128], ylabel[128]; /* pango markup */
+    int equal_aspect;              /* one data unit is the same length on both axes */
+    int y_down;                    /* ymin at the top (depth) */
+    int x_tight;                   /* x limits at the data (time axes) rather than the ticks */
+    double x_pad_frac;             /* with x_tight: margin each side, as a fraction of the span */
     double font_pt, line_pt;
     int n_series, n_legend, n_notes;
-    int overflow;               /* set when an add did not fit: the caller reports it */
+    int overflow; /* set when an add did not fit: the caller reports it */
     gs_series series[GS_CHART_SERIES_MAX];
     gs_legend_entry legend[GS_CHART_LEGEND_MAX];
     gs_note notes[GS_CHART_NOTES_MAX];
@@ -64,8 +66,8 @@ typedef struct gs_chart {
 /* Okabe & Ito (2008) colour-blind-safe palette, without yellow (too pale on white). */
 gs_rgb gs_chart_palette(int i);
 
-gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, size_t n,
-                               size_t n_fit, gs_line_style style, int is_data);
+gs_series *gs_chart_add_series(gs_chart *ch, const double *x, const double *y, size_t n, size_t n_fit,
+                               gs_line_style style, int is_data);
 void gs_chart_add_legend(gs_chart *ch, const char *markup, gs_line_style style);
 void gs_chart_add_note(gs_chart *ch, double x, double y, const char *markup);
 

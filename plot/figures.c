@@ -13,14 +13,10 @@
 #include "plot.h"
 
 static const char *const FIGURE_NAMES[GS_FIG_COUNT] = {
-    "trajectory", "vertical", "heading", "yaw-rate", "surge-speed",
-    "sway-speed", "rudder", "tension", "heading-error",
+    "trajectory", "vertical", "heading", "yaw-rate", "surge-speed", "sway-speed", "rudder", "tension", "heading-error",
 };
 
-const char *gs_plot_figure_name(gs_plot_figure f)
-{
-    return (f >= 0 && f < GS_FIG_COUNT) ? FIGURE_NAMES[f] : "?";
-}
+const char *gs_plot_figure_name(gs_plot_figure f) { return (f >= 0 && f < GS_FIG_COUNT) ? FIGURE_NAMES[f] : "?"; }
 
 int gs_plot_figure_from_name(const char *name)
 {
@@ -37,9 +33,9 @@ typedef struct fig_build {
     double lw;
     int n_bufs;
     double *bufs[128];
-    int sg_on, sf_on;                       /* bodies drawn (desc->body) */
-    char mae_txt[2][GS_PLOT_RUNS_MAX][64];  /* heading-error legend suffixes */
-    char title[512];                        /* desc->title escaped for pango */
+    int sg_on, sf_on;                      /* bodies drawn (desc->body) */
+    char mae_txt[2][GS_PLOT_RUNS_MAX][64]; /* heading-error legend suffixes */
+    char title[512];                       /* desc->title escaped for pango */
 } fig_build;
 
 static double *fig_alloc(fig_build *b, size_t n)
@@ -89,7 +85,10 @@ static gs_line_style body_style(const fig_build *b, int run, int is_sf)
     s.width_pt = b->lw;
     if (multi(b)) {
         s.color = gs_chart_palette(run);
-        if (is_sf && b->sg_on) { s.dash = GS_DASH_DASHED; s.width_pt = 0.8 * b->lw; }
+        if (is_sf && b->sg_on) {
+            s.dash = GS_DASH_DASHED;
+            s.width_pt = 0.8 * b->lw;
+        }
     } else {
         s.color = gs_chart_palette(is_sf ? 1 : 0);
         if (is_sf) s.width_pt = 0.9 * b->lw;
@@ -166,8 +165,8 @@ static int oom(gs_error *err)
 
 typedef struct ts_spec {
     const char *ylabel;
-    int sg, sf;                 /* gs_run_col; sf < 0: one series per run */
-    int heading;                /* unwrap, and draw the target */
+    int sg, sf;  /* gs_run_col; sf < 0: one series per run */
+    int heading; /* unwrap, and draw the target */
 } ts_spec;
 
 static int add_target(fig_build *b, const gs_run_data *r, const double *sg_unwrapped, size_t n)
@@ -177,8 +176,7 @@ static int add_target(fig_build *b, const gs_run_data *r, const double *sg_unwra
     const double *tg = r->col[GS_COL_HEADING_TARGET];
     /* on the branch of the unwrapped SG heading, so a target of 20 deg sits
      * next to a heading that has turned through 380 deg */
-    for (size_t i = 0; i < r->n; i++)
-        t[i] = isfinite(tg[i]) ? sg_unwrapped[i] + wrap180(tg[i] - sg_unwrapped[i]) : NAN;
+    for (size_t i = 0; i < r->n; i++) t[i] = isfinite(tg[i]) ? sg_unwrapped[i] + wrap180(tg[i] - sg_unwrapped[i]) : NAN;
     gs_chart_add_series(&b->ch, r->col[GS_COL_T], t, n, r->n, target_style(b), 0);
     return 0;
 }
@@ -208,7 +206,8 @@ static int build_time_series(fig_build *b, const ts_spec *sp, gs_error *err)
         }
     }
     if (sp->sf >= 0 || multi(b)) legend_bodies(b, sp->sf >= 0, NULL, NULL);
-    if (any_target) gs_chart_add_legend(ch, "Target <i>ψ</i><span size='smaller' rise='-2048'>d</span>", target_style(b));
+    if (any_target)
+        gs_chart_add_legend(ch, "Target <i>ψ</i><span size='smaller' rise='-2048'>d</span>", target_style(b));
     return 0;
 }
 
@@ -219,7 +218,10 @@ static double mean_abs(const double *e, size_t n)
     double s = 0;
     size_t k = 0;
     for (size_t i = 0; i < n; i++)
-        if (isfinite(e[i])) { s += fabs(e[i]); k++; }
+        if (isfinite(e[i])) {
+            s += fabs(e[i]);
+            k++;
+        }
     return k ? s / (double)k : NAN;
 }
 
@@ -227,9 +229,10 @@ static int build_heading_error(fig_build *b, gs_error *err)
 {
     gs_chart *ch = &b->ch;
     snprintf(ch->xlabel, sizeof ch->xlabel, "<i>t</i> (s)");
-    snprintf(ch->ylabel, sizeof ch->ylabel, "Heading error <i>ψ</i> − <i>ψ</i><span size='smaller' rise='-2048'>d</span> (deg)");
+    snprintf(ch->ylabel, sizeof ch->ylabel,
+             "Heading error <i>ψ</i> − <i>ψ</i><span size='smaller' rise='-2048'>d</span> (deg)");
     ch->x_tight = 1;
-    char (*sg_txt)[64] = b->mae_txt[0], (*sf_txt)[64] = b->mae_txt[1];
+    char(*sg_txt)[64] = b->mae_txt[0], (*sf_txt)[64] = b->mae_txt[1];
     const char *sg_suffix[GS_PLOT_RUNS_MAX], *sf_suffix[GS_PLOT_RUNS_MAX];
     for (int i = 0; i < b->d->n_runs; i++) {
         const gs_run_data *r = b->d->runs[i];
@@ -242,8 +245,7 @@ static int build_heading_error(fig_build *b, gs_error *err)
         for (int k = 0; k < 2; k++) {
             e[k] = fig_alloc(b, r->n);
             if (!e[k]) return oom(err);
-            for (size_t j = 0; j < r->n; j++)
-                e[k][j] = wrap180(r->col[cols[k]][j] - r->col[GS_COL_HEADING_TARGET][j]);
+            for (size_t j = 0; j < r->n; j++) e[k][j] = wrap180(r->col[cols[k]][j] - r->col[GS_COL_HEADING_TARGET][j]);
         }
         size_t n = shown(b, r);
         if (b->sf_on) gs_chart_add_series(ch, r->col[GS_COL_T], e[1], n, r->n, body_style(b, i, 1), 1);
@@ -354,7 +356,8 @@ static int build_vertical(fig_build *b, gs_error *err)
     /* the still-water line, and head room above the float for the time notes */
     double *sea_x = fig_alloc(b, 2), *sea_y = fig_alloc(b, 2);
     if (!sea_x || !sea_y) return oom(err);
-    sea_x[0] = xlo; sea_x[1] = xhi;
+    sea_x[0] = xlo;
+    sea_x[1] = xhi;
     sea_y[0] = sea_y[1] = 0.0;
     gs_line_style sea = {{0.337, 0.706, 0.914}, 0.8 * b->lw, GS_DASH_SOLID, GS_MARK_NONE, 0};
     gs_chart_add_series(ch, sea_x, sea_y, 2, 2, sea, 0);
@@ -377,8 +380,10 @@ static int build_vertical(fig_build *b, gs_error *err)
             size_t j = nearest_sample(r, t);
             double *cx = fig_alloc(b, 2), *cy = fig_alloc(b, 2);
             if (!cx || !cy) return oom(err);
-            cx[0] = r->col[GS_COL_SF_NORTH][j]; cy[0] = r->col[GS_COL_SF_DOWN][j];
-            cx[1] = r->col[GS_COL_SG_NORTH][j]; cy[1] = r->col[GS_COL_SG_DOWN][j];
+            cx[0] = r->col[GS_COL_SF_NORTH][j];
+            cy[0] = r->col[GS_COL_SF_DOWN][j];
+            cx[1] = r->col[GS_COL_SG_NORTH][j];
+            cy[1] = r->col[GS_COL_SG_DOWN][j];
             gs_line_style cable = {{0.2, 0.2, 0.2}, 0.7 * b->lw, GS_DASH_SOLID, GS_MARK_NONE, 0};
             gs_chart_add_series(ch, cx, cy, 2, 2, cable, 0);
             gs_chart_add_series(ch, cx, cy, 1, 1, marker_style(GS_MARK_SQUARE, sf.color, 0.65 * f), 0);
@@ -420,14 +425,21 @@ static int build(fig_build *b, gs_error *err)
         [GS_FIG_TENSION] = {"Umbilical tension <i>T</i> (N)", GS_COL_TENSION, -1, 0},
     };
     switch (b->d->figure) {
-    case GS_FIG_TRAJECTORY: return build_trajectory(b, err);
-    case GS_FIG_VERTICAL: return build_vertical(b, err);
-    case GS_FIG_HEADING_ERROR: return build_heading_error(b, err);
-    case GS_FIG_HEADING: case GS_FIG_YAW_RATE: case GS_FIG_SURGE_SPEED:
-    case GS_FIG_SWAY_SPEED: case GS_FIG_RUDDER: case GS_FIG_TENSION:
-        return build_time_series(b, &SPECS[b->d->figure], err);
-    default:
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL, "unknown figure %d", (int)b->d->figure);
+        case GS_FIG_TRAJECTORY:
+            return build_trajectory(b, err);
+        case GS_FIG_VERTICAL:
+            return build_vertical(b, err);
+        case GS_FIG_HEADING_ERROR:
+            return build_heading_error(b, err);
+        case GS_FIG_HEADING:
+        case GS_FIG_YAW_RATE:
+        case GS_FIG_SURGE_SPEED:
+        case GS_FIG_SWAY_SPEED:
+        case GS_FIG_RUDDER:
+        case GS_FIG_TENSION:
+            return build_time_series(b, &SPECS[b->d->figure], err);
+        default:
+            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL, "unknown figure %d", (int)b->d->figure);
     }
 }
 
@@ -442,8 +454,8 @@ static int window_views(const gs_plot_desc *desc, gs_run_data *views, const gs_r
         while (i0 < r->n && r->col[GS_COL_T][i0] < desc->t_min_s) i0++;
         while (i1 > i0 && r->col[GS_COL_T][i1 - 1] > desc->t_max_s) i1--;
         if (i1 - i0 < 2)
-            return gs_error_set(err, GS_ERR_INPUT, r->dir, 0, NULL,
-                                "fewer than two samples between t = %g s and %g s", desc->t_min_s, desc->t_max_s);
+            return gs_error_set(err, GS_ERR_INPUT, r->dir, 0, NULL, "fewer than two samples between t = %g s and %g s",
+                                desc->t_min_s, desc->t_max_s);
         views[i] = *r;
         for (int c = 0; c < GS_COL_COUNT; c++) views[i].col[c] = r->col[c] + i0;
         views[i].n = i1 - i0;

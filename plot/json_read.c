@@ -26,8 +26,10 @@ static void skip_ws(json_parser *ps)
 {
     while (ps->p < ps->end) {
         char c = *ps->p;
-        if (c == '\n') ps->line++;
-        else if (c != ' ' && c != '\t' && c != '\r') return;
+        if (c == '\n')
+            ps->line++;
+        else if (c != ' ' && c != '\t' && c != '\r')
+            return;
         ps->p++;
     }
 }
@@ -36,7 +38,8 @@ static int parse_value(json_parser *ps, gs_json *v, int depth);
 
 static void put_utf8(char *buf, size_t *n, unsigned cp)
 {
-    if (cp < 0x80) buf[(*n)++] = (char)cp;
+    if (cp < 0x80)
+        buf[(*n)++] = (char)cp;
     else if (cp < 0x800) {
         buf[(*n)++] = (char)(0xC0 | (cp >> 6));
         buf[(*n)++] = (char)(0x80 | (cp & 0x3F));
@@ -59,10 +62,14 @@ static int hex4(json_parser *ps, unsigned *out)
     for (int i = 0; i < 4; i++) {
         char c = *ps->p++;
         v <<= 4;
-        if (c >= '0' && c <= '9') v |= (unsigned)(c - '0');
-        else if (c >= 'a' && c <= 'f') v |= (unsigned)(c - 'a' + 10);
-        else if (c >= 'A' && c <= 'F') v |= (unsigned)(c - 'A' + 10);
-        else return fail(ps, "bad hex digit in \\u escape");
+        if (c >= '0' && c <= '9')
+            v |= (unsigned)(c - '0');
+        else if (c >= 'a' && c <= 'f')
+            v |= (unsigned)(c - 'a' + 10);
+        else if (c >= 'A' && c <= 'F')
+            v |= (unsigned)(c - 'A' + 10);
+        else
+            return fail(ps, "bad hex digit in \\u escape");
     }
     *out = v;
     return 0;
@@ -73,16 +80,34 @@ static int parse_escape(json_parser *ps, char *buf, size_t *n)
     if (ps->p >= ps->end) return fail(ps, "unterminated string");
     char c = *ps->p++;
     switch (c) {
-    case '"': buf[(*n)++] = '"'; return 0;
-    case '\\': buf[(*n)++] = '\\'; return 0;
-    case '/': buf[(*n)++] = '/'; return 0;
-    case 'b': buf[(*n)++] = '\b'; return 0;
-    case 'f': buf[(*n)++] = '\f'; return 0;
-    case 'n': buf[(*n)++] = '\n'; return 0;
-    case 'r': buf[(*n)++] = '\r'; return 0;
-    case 't': buf[(*n)++] = '\t'; return 0;
-    case 'u': break;
-    default: return fail(ps, "unknown escape in string");
+        case '"':
+            buf[(*n)++] = '"';
+            return 0;
+        case '\\':
+            buf[(*n)++] = '\\';
+            return 0;
+        case '/':
+            buf[(*n)++] = '/';
+            return 0;
+        case 'b':
+            buf[(*n)++] = '\b';
+            return 0;
+        case 'f':
+            buf[(*n)++] = '\f';
+            return 0;
+        case 'n':
+            buf[(*n)++] = '\n';
+            return 0;
+        case 'r':
+            buf[(*n)++] = '\r';
+            return 0;
+        case 't':
+            buf[(*n)++] = '\t';
+            return 0;
+        case 'u':
+            break;
+        default:
+            return fail(ps, "unknown escape in string");
     }
     unsigned cp;
     if (hex4(ps, &cp)) return -1;
@@ -114,10 +139,16 @@ static int parse_string(json_parser *ps, char **out)
     size_t n = 0;
     while (*ps->p != '"') {
         unsigned char c = (unsigned char)*ps->p;
-        if (c < 0x20) { free(buf); return fail(ps, "control character in string"); }
+        if (c < 0x20) {
+            free(buf);
+            return fail(ps, "control character in string");
+        }
         ps->p++;
         if (c == '\\') {
-            if (parse_escape(ps, buf, &n)) { free(buf); return -1; }
+            if (parse_escape(ps, buf, &n)) {
+                free(buf);
+                return -1;
+            }
         } else {
             buf[n++] = (char)c;
         }
@@ -133,9 +164,12 @@ static int parse_number(json_parser *ps, gs_json *v)
     const char *s = ps->p;
     if (s < ps->end && *s == '-') s++;
     if (s >= ps->end) return fail(ps, "bad number");
-    if (*s == '0') s++;
-    else if (*s >= '1' && *s <= '9') while (s < ps->end && *s >= '0' && *s <= '9') s++;
-    else return fail(ps, "bad number");
+    if (*s == '0')
+        s++;
+    else if (*s >= '1' && *s <= '9')
+        while (s < ps->end && *s >= '0' && *s <= '9') s++;
+    else
+        return fail(ps, "bad number");
     if (s < ps->end && *s == '.') {
         s++;
         if (s >= ps->end || *s < '0' || *s > '9') return fail(ps, "bad number");
@@ -162,8 +196,7 @@ static int parse_number(json_parser *ps, gs_json *v)
 static int parse_literal(json_parser *ps, const char *word, gs_json_type type, gs_json *v)
 {
     size_t len = strlen(word);
-    if ((size_t)(ps->end - ps->p) < len || memcmp(ps->p, word, len) != 0)
-        return fail(ps, "unexpected character");
+    if ((size_t)(ps->end - ps->p) < len || memcmp(ps->p, word, len) != 0) return fail(ps, "unexpected character");
     ps->p += len;
     v->type = type;
     return 0;
@@ -175,11 +208,17 @@ static gs_json *grow(json_parser *ps, gs_json *v, int *cap)
     if (v->n == *cap) {
         int nc = *cap ? 2 * *cap : 8;
         gs_json *items = realloc(v->items, (size_t)nc * sizeof *items);
-        if (!items) { fail(ps, "out of memory"); return NULL; }
+        if (!items) {
+            fail(ps, "out of memory");
+            return NULL;
+        }
         v->items = items;
         if (v->type == GS_JSON_OBJECT) {
             char **keys = realloc(v->keys, (size_t)nc * sizeof *keys);
-            if (!keys) { fail(ps, "out of memory"); return NULL; }
+            if (!keys) {
+                fail(ps, "out of memory");
+                return NULL;
+            }
             v->keys = keys;
         }
         *cap = nc;
@@ -198,7 +237,10 @@ static int parse_container(json_parser *ps, gs_json *v, int depth, int object)
     int cap = 0;
     ps->p++;
     skip_ws(ps);
-    if (ps->p < ps->end && *ps->p == close) { ps->p++; return 0; }
+    if (ps->p < ps->end && *ps->p == close) {
+        ps->p++;
+        return 0;
+    }
     for (;;) {
         skip_ws(ps);
         gs_json *slot = grow(ps, v, &cap);
@@ -214,8 +256,14 @@ static int parse_container(json_parser *ps, gs_json *v, int depth, int object)
         if (parse_value(ps, slot, depth + 1)) return -1;
         skip_ws(ps);
         if (ps->p >= ps->end) return fail(ps, object ? "unterminated object" : "unterminated array");
-        if (*ps->p == ',') { ps->p++; continue; }
-        if (*ps->p == close) { ps->p++; return 0; }
+        if (*ps->p == ',') {
+            ps->p++;
+            continue;
+        }
+        if (*ps->p == close) {
+            ps->p++;
+            return 0;
+        }
         return fail(ps, object ? "expected ',' or '}'" : "expected ',' or ']'");
     }
 }
@@ -226,13 +274,21 @@ static int parse_value(json_parser *ps, gs_json *v, int depth)
     skip_ws(ps);
     if (ps->p >= ps->end) return fail(ps, "unexpected end of input");
     switch (*ps->p) {
-    case '{': return parse_container(ps, v, depth, 1);
-    case '[': return parse_container(ps, v, depth, 0);
-    case '"': v->type = GS_JSON_STRING; return parse_string(ps, &v->string);
-    case 't': return parse_literal(ps, "true", GS_JSON_TRUE, v);
-    case 'f': return parse_literal(ps, "false", GS_JSON_FALSE, v);
-    case 'n': return parse_literal(ps, "null", GS_JSON_NULL, v);
-    default: return parse_number(ps, v);
+        case '{':
+            return parse_container(ps, v, depth, 1);
+        case '[':
+            return parse_container(ps, v, depth, 0);
+        case '"':
+            v->type = GS_JSON_STRING;
+            return parse_string(ps, &v->string);
+        case 't':
+            return parse_literal(ps, "true", GS_JSON_TRUE, v);
+        case 'f':
+            return parse_literal(ps, "false", GS_JSON_FALSE, v);
+        case 'n':
+            return parse_literal(ps, "null", GS_JSON_NULL, v);
+        default:
+            return parse_number(ps, v);
     }
 }
 
@@ -260,7 +316,11 @@ int gs_json_load(const char *path, gs_json *out, gs_error *err)
         if (n == cap) {
             cap = cap ? 2 * cap : 65536;
             char *nb = realloc(buf, cap);
-            if (!nb) { free(buf); fclose(f); return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "out of memory"); }
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "out of memory");
+            }
             buf = nb;
         }
         size_t got = fread(buf + n, 1, cap - n, f);
@@ -269,7 +329,10 @@ int gs_json_load(const char *path, gs_json *out, gs_error *err)
     }
     int bad = ferror(f);
     fclose(f);
-    if (bad) { free(buf); return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error"); }
+    if (bad) {
+        free(buf);
+        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error");
+    }
     int rc = gs_json_parse(buf, n, path, out, err);
     free(buf);
     return rc;

@@ -21,10 +21,10 @@ typedef enum gs_json_type {
 typedef struct gs_json {
     gs_json_type type;
     double number;
-    char *string;               /* STRING: UTF-8, NUL-terminated */
-    int n;                      /* ARRAY / OBJECT: number of items */
+    char *string; /* STRING: UTF-8, NUL-terminated */
+    int n;        /* ARRAY / OBJECT: number of items */
     struct gs_json *items;
-    char **keys;                /* OBJECT: key of each item */
+    char **keys; /* OBJECT: key of each item */
 } gs_json;
 
 /* Parses text[0..len). On error returns -1 and err names file (as given, for

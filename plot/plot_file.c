@@ -133,7 +133,7 @@ static void put_be32(unsigned char *p, uint32_t v)
  * the PNG its physical size. */
 static int write_png_with_dpi(const mem_buf *m, double dpi, FILE *f)
 {
-    const size_t head = 8 + 8 + 13 + 4;             /* signature + IHDR chunk */
+    const size_t head = 8 + 8 + 13 + 4; /* signature + IHDR chunk */
     if (m->n < head || memcmp(m->data + 12, "IHDR", 4) != 0) return -1;
     unsigned char chunk[4 + 4 + 9 + 4];
     uint32_t ppm = (uint32_t)lround(dpi / 0.0254);
@@ -141,7 +141,7 @@ static int write_png_with_dpi(const mem_buf *m, double dpi, FILE *f)
     memcpy(chunk + 4, "pHYs", 4);
     put_be32(chunk + 8, ppm);
     put_be32(chunk + 12, ppm);
-    chunk[16] = 1;                                  /* unit: metre */
+    chunk[16] = 1; /* unit: metre */
     put_be32(chunk + 17, png_crc(chunk + 4, 4 + 9));
     if (fwrite(m->data, 1, head, f) != head || fwrite(chunk, 1, sizeof chunk, f) != sizeof chunk ||
         fwrite(m->data + head, 1, m->n - head, f) != m->n - head)
@@ -155,8 +155,7 @@ static cairo_status_t write_to_file(void *closure, const unsigned char *data, un
 }
 
 /* Draws into a vector surface or an image and streams it to f. */
-static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_desc *desc, FILE *f,
-                  gs_error *err)
+static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_desc *desc, FILE *f, gs_error *err)
 {
     double w_pt = fd->width_mm * PT_PER_MM, h_pt = fd->height_mm * PT_PER_MM;
     cairo_surface_t *s;
@@ -197,8 +196,7 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_des
     }
     cairo_surface_finish(s);
     if (rc == 0 && cairo_surface_status(s) != CAIRO_STATUS_SUCCESS)
-        rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cairo: %s",
-                          cairo_status_to_string(cairo_surface_status(s)));
+        rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cairo: %s", cairo_status_to_string(cairo_surface_status(s)));
     cairo_surface_destroy(s);
     if (rc == 0 && kind == KIND_SVG && write_svg_stable(&svg, f))
         rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "write error");
@@ -206,8 +204,7 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_des
     return rc;
 }
 
-int gs_plot_write(const char *path, const gs_plot_file_desc *file, const gs_plot_desc *desc,
-                  gs_error *err)
+int gs_plot_write(const char *path, const gs_plot_file_desc *file, const gs_plot_desc *desc, gs_error *err)
 {
     file_kind kind = kind_of(path);
     if (kind == KIND_UNKNOWN)
@@ -219,7 +216,8 @@ int gs_plot_write(const char *path, const gs_plot_file_desc *file, const gs_plot
     char tmp[1200];
     snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", path);
     int fdno = mkstemp(tmp);
-    if (fdno < 0) return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "cannot create a file next to it: %s", strerror(errno));
+    if (fdno < 0)
+        return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "cannot create a file next to it: %s", strerror(errno));
     FILE *f = fdopen(fdno, "wb");
     if (!f) {
         close(fdno);

@@ -16,18 +16,33 @@
 
 static const char *const COL_NAMES[GS_COL_COUNT] = {
     "t_s",
-    "sf_north_m", "sf_east_m", "sf_down_m", "sf_heading_deg",
-    "sf_u_m_s", "sf_v_m_s", "sf_w_m_s", "sf_r_deg_s",
-    "sg_north_m", "sg_east_m", "sg_down_m", "sg_heading_deg",
-    "sg_u_m_s", "sg_v_m_s", "sg_w_m_s", "sg_r_deg_s",
-    "rudder_deg", "foil_pitch_deg", "tension_n", "wave_elevation_sf_m",
-    "foil_aoa_deg", "foil_thrust_n", "wave_elevation_ref_m", "heading_target_deg",
+    "sf_north_m",
+    "sf_east_m",
+    "sf_down_m",
+    "sf_heading_deg",
+    "sf_u_m_s",
+    "sf_v_m_s",
+    "sf_w_m_s",
+    "sf_r_deg_s",
+    "sg_north_m",
+    "sg_east_m",
+    "sg_down_m",
+    "sg_heading_deg",
+    "sg_u_m_s",
+    "sg_v_m_s",
+    "sg_w_m_s",
+    "sg_r_deg_s",
+    "rudder_deg",
+    "foil_pitch_deg",
+    "tension_n",
+    "wave_elevation_sf_m",
+    "foil_aoa_deg",
+    "foil_thrust_n",
+    "wave_elevation_ref_m",
+    "heading_target_deg",
 };
 
-const char *gs_run_col_name(gs_run_col c)
-{
-    return (c >= 0 && c < GS_COL_COUNT) ? COL_NAMES[c] : "?";
-}
+const char *gs_run_col_name(gs_run_col c) { return (c >= 0 && c < GS_COL_COUNT) ? COL_NAMES[c] : "?"; }
 
 static int read_file(const char *path, char **out, size_t *len, gs_error *err)
 {
@@ -39,7 +54,11 @@ static int read_file(const char *path, char **out, size_t *len, gs_error *err)
         if (n + 1 >= cap) {
             cap = cap ? 2 * cap : 1 << 20;
             char *nb = realloc(buf, cap);
-            if (!nb) { free(buf); fclose(f); return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "out of memory"); }
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "out of memory");
+            }
             buf = nb;
         }
         size_t got = fread(buf + n, 1, cap - n - 1, f);
@@ -48,7 +67,10 @@ static int read_file(const char *path, char **out, size_t *len, gs_error *err)
     }
     int bad = ferror(f);
     fclose(f);
-    if (bad) { free(buf); return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error"); }
+    if (bad) {
+        free(buf);
+        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error");
+    }
     buf[n] = '\0';
     *out = buf;
     *len = n;
@@ -85,20 +107,16 @@ static int split(const char *s, const char *e, char *scratch, char **fields, int
     return n;
 }
 
-static int is_nan_word(const char *s)
-{
-    return !strcmp(s, "nan") || !strcmp(s, "NaN") || !strcmp(s, "-nan");
-}
+static int is_nan_word(const char *s) { return !strcmp(s, "nan") || !strcmp(s, "NaN") || !strcmp(s, "-nan"); }
 
 typedef struct csv_header {
     int nfields;
-    int field_of[GS_COL_COUNT];     /* field index per column, -1 absent */
+    int field_of[GS_COL_COUNT]; /* field index per column, -1 absent */
 } csv_header;
 
 #define CSV_FIELDS_MAX 256
 
-static int parse_header(const char *s, const char *e, char *scratch, const char *file,
-                        csv_header *h, gs_error *err)
+static int parse_header(const char *s, const char *e, char *scratch, const char *file, csv_header *h, gs_error *err)
 {
     char *fields[CSV_FIELDS_MAX];
     int nf = split(s, e, scratch, fields, CSV_FIELDS_MAX);
@@ -130,13 +148,15 @@ static int alloc_columns(gs_run_data *run, size_t rows)
     return 0;
 }
 
-static int parse_row(gs_run_data *run, const csv_header *h, char **fields, int line,
-                     const char *file, gs_error *err)
+static int parse_row(gs_run_data *run, const csv_header *h, char **fields, int line, const char *file, gs_error *err)
 {
     size_t r = run->n;
     for (int c = 0; c < GS_COL_COUNT; c++) {
         int fi = h->field_of[c];
-        if (fi < 0) { run->col[c][r] = NAN; continue; }
+        if (fi < 0) {
+            run->col[c][r] = NAN;
+            continue;
+        }
         const char *s = fields[fi];
         double v;
         if (c == GS_COL_HEADING_TARGET && is_nan_word(s)) {
@@ -146,8 +166,7 @@ static int parse_row(gs_run_data *run, const csv_header *h, char **fields, int l
             errno = 0;
             v = strtod(s, &endp);
             if (*s == '\0' || *endp != '\0' || errno == ERANGE || !isfinite(v))
-                return gs_error_set(err, GS_ERR_INPUT, file, line, COL_NAMES[c],
-                                    "'%s' is not a finite number", s);
+                return gs_error_set(err, GS_ERR_INPUT, file, line, COL_NAMES[c], "'%s' is not a finite number", s);
         }
         run->col[c][r] = v;
     }
@@ -158,8 +177,7 @@ static int parse_row(gs_run_data *run, const csv_header *h, char **fields, int l
     return 0;
 }
 
-int gs_run_data_parse_csv(gs_run_data *run, const char *text, size_t len, const char *file,
-                          gs_error *err)
+int gs_run_data_parse_csv(gs_run_data *run, const char *text, size_t len, const char *file, gs_error *err)
 {
     const char *p = text, *end = text + len, *le;
     if (len == 0) return gs_error_set(err, GS_ERR_INPUT, file, 1, NULL, "empty file, expected a CSV header");

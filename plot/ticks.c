@@ -46,7 +46,11 @@ int gs_ticks_make(double lo, double hi, int max_intervals, gs_ticks *out)
 {
     memset(out, 0, sizeof *out);
     if (!isfinite(lo) || !isfinite(hi)) return -1;
-    if (lo > hi) { double s = lo; lo = hi; hi = s; }
+    if (lo > hi) {
+        double s = lo;
+        lo = hi;
+        hi = s;
+    }
     if (max_intervals < 1) max_intervals = 1;
     if (max_intervals > GS_TICKS_MAX - 1) max_intervals = GS_TICKS_MAX - 1;
     if (hi - lo <= 1e-12 * fmax(fabs(lo), fabs(hi))) {
@@ -87,7 +91,10 @@ void gs_ticks_label(double v, int decimals, char *buf, int size)
         int zero = 1;
         for (const char *c = digits; *c; c++)
             if (*c >= '1' && *c <= '9') zero = 0;
-        if (zero) { snprintf(buf, (size_t)size, "%s", digits); return; }
+        if (zero) {
+            snprintf(buf, (size_t)size, "%s", digits);
+            return;
+        }
         snprintf(buf, (size_t)size, "\xe2\x88\x92%s", digits);
         return;
     }

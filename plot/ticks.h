@@ -8,11 +8,11 @@
 #define GS_TICKS_MAX 32
 
 typedef struct gs_ticks {
-    int n;                      /* number of ticks, >= 2 */
-    double step;                /* distance between ticks */
-    double first, last;         /* first and last tick: the axis limits */
+    int n;              /* number of ticks, >= 2 */
+    double step;        /* distance between ticks */
+    double first, last; /* first and last tick: the axis limits */
     double v[GS_TICKS_MAX];
-    int decimals;               /* digits after the point that label every tick exactly */
+    int decimals; /* digits after the point that label every tick exactly */
 } gs_ticks;
 
 /* Ticks covering [lo, hi] with at most max_intervals steps (clamped to

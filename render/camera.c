@@ -38,10 +38,30 @@ void gs_ned_to_gl(double n, double e, double d, double out[3])
 static void kind_defaults(gs_camera_kind k, double *dist, double *elev, double *azim, double *fov)
 {
     switch (k) {
-    case GS_CAMERA_SIDE: *dist = 24; *elev = 12; *azim = 90; *fov = 38; break;
-    case GS_CAMERA_TOP: *dist = 30; *elev = 89.9; *azim = 180; *fov = 50; break;
-    case GS_CAMERA_UNDERWATER: *dist = 13; *elev = -28; *azim = 125; *fov = 55; break;
-    default: *dist = 17; *elev = 22; *azim = 150; *fov = 45; break;
+        case GS_CAMERA_SIDE:
+            *dist = 24;
+            *elev = 12;
+            *azim = 90;
+            *fov = 38;
+            break;
+        case GS_CAMERA_TOP:
+            *dist = 30;
+            *elev = 89.9;
+            *azim = 180;
+            *fov = 50;
+            break;
+        case GS_CAMERA_UNDERWATER:
+            *dist = 13;
+            *elev = -28;
+            *azim = 125;
+            *fov = 55;
+            break;
+        default:
+            *dist = 17;
+            *elev = 22;
+            *azim = 150;
+            *fov = 45;
+            break;
     }
 }
 
@@ -90,24 +110,24 @@ void gs_camera_update(gs_camera *cam, const gs_sample *s)
     double heading = smoothed_heading(cam, s);
     double tn, te, td; /* target, NED */
     switch (cam->desc.kind) {
-    case GS_CAMERA_SIDE:
-    case GS_CAMERA_UNDERWATER:
-        /* the vertical plane between float and glider */
-        tn = 0.5 * (s->sf.north_m + s->sg.north_m);
-        te = 0.5 * (s->sf.east_m + s->sg.east_m);
-        td = 0.5 * (s->sf.down_m + s->sg.down_m);
-        break;
-    case GS_CAMERA_TOP:
-        tn = s->sf.north_m;
-        te = s->sf.east_m;
-        td = 0.0;
-        break;
-    default:
-        /* a little below the float so the cable's top half is in view */
-        tn = s->sf.north_m;
-        te = s->sf.east_m;
-        td = 1.5;
-        break;
+        case GS_CAMERA_SIDE:
+        case GS_CAMERA_UNDERWATER:
+            /* the vertical plane between float and glider */
+            tn = 0.5 * (s->sf.north_m + s->sg.north_m);
+            te = 0.5 * (s->sf.east_m + s->sg.east_m);
+            td = 0.5 * (s->sf.down_m + s->sg.down_m);
+            break;
+        case GS_CAMERA_TOP:
+            tn = s->sf.north_m;
+            te = s->sf.east_m;
+            td = 0.0;
+            break;
+        default:
+            /* a little below the float so the cable's top half is in view */
+            tn = s->sf.north_m;
+            te = s->sf.east_m;
+            td = 1.5;
+            break;
     }
     double bearing = heading + cam->desc.azimuth_deg * GS_DEG;
     double el = cam->desc.elevation_deg * GS_DEG, dist = cam->desc.distance_m;
@@ -131,22 +151,18 @@ void gs_camera_update(gs_camera *cam, const gs_sample *s)
     glm_lookat(eye, centre, up, cam->view);
     /* near plane 0.2 m: the float and sea close to the camera; far plane past
      * the sea mesh */
-    glm_perspective((float)(cam->desc.fov_deg * GS_DEG), (float)cam->aspect, 0.2f, 6000.0f,
-                    cam->proj);
+    glm_perspective((float)(cam->desc.fov_deg * GS_DEG), (float)cam->aspect, 0.2f, 6000.0f, cam->proj);
     glm_mat4_mul(cam->proj, cam->view, cam->view_proj);
 }
 
-int gs_camera_project(const gs_camera *cam, int width, int height, double n, double e,
-                      double d, double *px, double *py)
+int gs_camera_project(const gs_camera *cam, int width, int height, double n, double e, double d, double *px, double *py)
 {
     double p[3];
     gs_ned_to_gl(n, e, d, p);
-    vec4 rel = {(float)(p[0] - cam->eye_gl[0]), (float)(p[1] - cam->eye_gl[1]),
-                (float)(p[2] - cam->eye_gl[2]), 1.0f};
+    vec4 rel = {(float)(p[0] - cam->eye_gl[0]), (float)(p[1] - cam->eye_gl[1]), (float)(p[2] - cam->eye_gl[2]), 1.0f};
     vec4 clip;
     glm_mat4_mulv((vec4 *)cam->view_proj, rel, clip);
-    if (clip[3] <= 0.0f)
-        return 0;
+    if (clip[3] <= 0.0f) return 0;
     double ndc_x = clip[0] / clip[3], ndc_y = clip[1] / clip[3];
     *px = (ndc_x * 0.5 + 0.5) * width;
     *py = (1.0 - (ndc_y * 0.5 + 0.5)) * height;

@@ -21,19 +21,19 @@ typedef enum gs_camera_kind {
 
 typedef struct gs_camera_desc {
     gs_camera_kind kind;
-    double distance_m;     /* 0 -> the kind's default */
-    double elevation_deg;  /* 0 -> default; negative looks up from below */
-    double azimuth_deg;    /* 0 -> default; bearing of the camera from the target,
-                              relative to the float's (smoothed) heading */
-    double fov_deg;        /* vertical field of view; 0 -> default */
-    double heading_tau_s;  /* smoothing of the heading the camera follows; 0 -> 4 */
+    double distance_m;    /* 0 -> the kind's default */
+    double elevation_deg; /* 0 -> default; negative looks up from below */
+    double azimuth_deg;   /* 0 -> default; bearing of the camera from the target,
+                             relative to the float's (smoothed) heading */
+    double fov_deg;       /* vertical field of view; 0 -> default */
+    double heading_tau_s; /* smoothing of the heading the camera follows; 0 -> 4 */
 } gs_camera_desc;
 
 typedef struct gs_camera {
-    gs_camera_desc desc;   /* defaults resolved */
-    double eye_gl[3];      /* world position of the eye (GL frame) */
+    gs_camera_desc desc; /* defaults resolved */
+    double eye_gl[3];    /* world position of the eye (GL frame) */
     double target_gl[3];
-    float view[4][4];      /* rotation only (camera-relative positions) */
+    float view[4][4]; /* rotation only (camera-relative positions) */
     float proj[4][4];
     float view_proj[4][4];
     double aspect;
@@ -55,7 +55,7 @@ void gs_camera_update(gs_camera *cam, const gs_sample *s);
 void gs_ned_to_gl(double north_m, double east_m, double down_m, double out[3]);
 /* Projects a world NED point to pixel coordinates (x right, y down from the
  * top-left corner). Returns 0 if the point is behind the camera. */
-int gs_camera_project(const gs_camera *cam, int width, int height, double north_m,
-                      double east_m, double down_m, double *px, double *py);
+int gs_camera_project(const gs_camera *cam, int width, int height, double north_m, double east_m, double down_m,
+                      double *px, double *py);
 
 #endif

@@ -8,10 +8,10 @@
 
 /* Source-over of a premultiplied image whose pixels are cairo ARGB32 words
  * (native-endian 0xAARRGGBB) at (x, y); clipped to the frame. */
-void gs_compose_argb32(uint8_t *rgba, int width, int height, const uint8_t *src, int src_stride,
-                       int src_w, int src_h, int x, int y);
+void gs_compose_argb32(uint8_t *rgba, int width, int height, const uint8_t *src, int src_stride, int src_w, int src_h,
+                       int x, int y);
 /* Source-over of a premultiplied RGBA image (bytes R, G, B, A) at (x, y). */
-void gs_compose_rgba_premul(uint8_t *rgba, int width, int height, const uint8_t *src,
-                            int src_w, int src_h, int x, int y);
+void gs_compose_rgba_premul(uint8_t *rgba, int width, int height, const uint8_t *src, int src_w, int src_h, int x,
+                            int y);
 
 #endif

@@ -13,20 +13,20 @@
 #include "figure_layout.h"
 
 struct gs_figure_layout {
-    int width, height;          /* frame */
-    int view_w;                 /* 3D view: view_w x height at x = 0 */
-    int col_x, col_w;           /* panel column: col_w x height at x = col_x */
-    double pad;                 /* white margin around the panels, px */
-    double scale;               /* panels drawn at this many units per px (>= 1) */
+    int width, height; /* frame */
+    int view_w;        /* 3D view: view_w x height at x = 0 */
+    int col_x, col_w;  /* panel column: col_w x height at x = col_x */
+    double pad;        /* white margin around the panels, px */
+    double scale;      /* panels drawn at this many units per px (>= 1) */
     gs_run_data run;
-    cairo_surface_t *surface;   /* col_w x height, ARGB32 */
+    cairo_surface_t *surface; /* col_w x height, ARGB32 */
 };
 
 gs_figure_layout *gs_figure_layout_make(const gs_figure_layout_desc *d, gs_error *err)
 {
     if (d->width < 16 || d->height < 16 || d->width % 2 || d->height % 2) {
-        gs_error_set(err, GS_ERR_INPUT, "", 0, "render.width", "frame size %d x %d: even, >= 16 needed",
-                     d->width, d->height);
+        gs_error_set(err, GS_ERR_INPUT, "", 0, "render.width", "frame size %d x %d: even, >= 16 needed", d->width,
+                     d->height);
         return NULL;
     }
     gs_figure_layout *fl = calloc(1, sizeof *fl);
@@ -52,8 +52,7 @@ gs_figure_layout *gs_figure_layout_make(const gs_figure_layout_desc *d, gs_error
     }
     fl->surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, fl->col_w, fl->height);
     if (cairo_surface_status(fl->surface) != CAIRO_STATUS_SUCCESS) {
-        gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cannot make a %d x %d cairo image", fl->col_w,
-                     fl->height);
+        gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cannot make a %d x %d cairo image", fl->col_w, fl->height);
         gs_figure_layout_free(fl);
         return NULL;
     }
@@ -62,10 +61,8 @@ gs_figure_layout *gs_figure_layout_make(const gs_figure_layout_desc *d, gs_error
 
 void gs_figure_layout_free(gs_figure_layout *fl)
 {
-    if (!fl)
-        return;
-    if (fl->surface)
-        cairo_surface_destroy(fl->surface);
+    if (!fl) return;
+    if (fl->surface) cairo_surface_destroy(fl->surface);
     gs_run_data_free(&fl->run);
     free(fl);
 }
@@ -87,12 +84,10 @@ void gs_figure_layout_panel_rect(const gs_figure_layout *fl, int *x, int *y, int
 static void copy_view(const gs_figure_layout *fl, const uint8_t *view, uint8_t *frame)
 {
     size_t vrow = (size_t)fl->view_w * 4, frow = (size_t)fl->width * 4;
-    for (int y = 0; y < fl->height; y++)
-        memcpy(frame + (size_t)y * frow, view + (size_t)y * vrow, vrow);
+    for (int y = 0; y < fl->height; y++) memcpy(frame + (size_t)y * frow, view + (size_t)y * vrow, vrow);
 }
 
-int gs_figure_layout_compose(gs_figure_layout *fl, const uint8_t *view, double t_s, uint8_t *frame,
-                             gs_error *err)
+int gs_figure_layout_compose(gs_figure_layout *fl, const uint8_t *view, double t_s, uint8_t *frame, gs_error *err)
 {
     copy_view(fl, view, frame);
     cairo_t *cr = cairo_create(fl->surface);
@@ -104,12 +99,10 @@ int gs_figure_layout_compose(gs_figure_layout *fl, const uint8_t *view, double t
     int rc = gs_plot_insets_draw(cr, k * fl->pad, k * fl->pad, k * (fl->col_w - 2 * fl->pad),
                                  k * (fl->height - 2 * fl->pad), &id, err);
     if (rc == 0 && cairo_status(cr) != CAIRO_STATUS_SUCCESS)
-        rc = gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cairo: %s",
-                          cairo_status_to_string(cairo_status(cr)));
+        rc = gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cairo: %s", cairo_status_to_string(cairo_status(cr)));
     cairo_destroy(cr);
     cairo_surface_flush(fl->surface);
-    if (rc)
-        return -1;
+    if (rc) return -1;
     gs_compose_argb32(frame, fl->width, fl->height, cairo_image_surface_get_data(fl->surface),
                       cairo_image_surface_get_stride(fl->surface), fl->col_w, fl->height, fl->col_x, 0);
     return 0;

@@ -19,9 +19,9 @@
 #include "../sim/record.h"
 
 typedef struct gs_figure_layout_desc {
-    int width, height;          /* of the whole frame (even) */
-    const gs_record *run;       /* the whole run (>= 1 sample); copied */
-    const char *name;           /* run name; NULL -> "run" */
+    int width, height;    /* of the whole frame (even) */
+    const gs_record *run; /* the whole run (>= 1 sample); copied */
+    const char *name;     /* run name; NULL -> "run" */
 } gs_figure_layout_desc;
 
 typedef struct gs_figure_layout gs_figure_layout;
@@ -34,7 +34,6 @@ void gs_figure_layout_view_size(const gs_figure_layout *fl, int *width, int *hei
 void gs_figure_layout_panel_rect(const gs_figure_layout *fl, int *x, int *y, int *w, int *h);
 /* Writes the frame (width*height*4 RGBA, top row first): view (view size,
  * same layout) on the left, the panels drawn up to t_s on the right. */
-int gs_figure_layout_compose(gs_figure_layout *fl, const uint8_t *view, double t_s, uint8_t *frame,
-                             gs_error *err);
+int gs_figure_layout_compose(gs_figure_layout *fl, const uint8_t *view, double t_s, uint8_t *frame, gs_error *err);
 
 #endif

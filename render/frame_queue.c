@@ -30,8 +30,7 @@ static void *worker_main(void *arg)
     gs_frame_queue *q = arg;
     for (;;) {
         pthread_mutex_lock(&q->mu);
-        while (q->count == 0 && !q->closing)
-            pthread_cond_wait(&q->not_empty, &q->mu);
+        while (q->count == 0 && !q->closing) pthread_cond_wait(&q->not_empty, &q->mu);
         if (q->count == 0 && q->closing) {
             pthread_mutex_unlock(&q->mu);
             return NULL;
@@ -43,10 +42,8 @@ static void *worker_main(void *arg)
         gs_error e;
         memset(&e, 0, sizeof e);
         int rc = 0;
-        if (!failed && q->video)
-            rc = gs_video_writer_write(q->video, s->rgba, &e);
-        if (!failed && rc == 0 && s->png[0])
-            rc = gs_png_write(s->png, s->rgba, q->width, q->height, -1, &e);
+        if (!failed && q->video) rc = gs_video_writer_write(q->video, s->rgba, &e);
+        if (!failed && rc == 0 && s->png[0]) rc = gs_png_write(s->png, s->rgba, q->width, q->height, -1, &e);
 
         pthread_mutex_lock(&q->mu);
         if (rc != 0 && !q->failed) {
@@ -72,15 +69,13 @@ gs_frame_queue *gs_frame_queue_make(const gs_frame_queue_desc *d, gs_error *err)
     q->nslots = d->slots > 0 ? d->slots : 4;
     q->slots = calloc((size_t)q->nslots, sizeof *q->slots);
     for (int i = 0; q->slots && i < q->nslots; i++)
-        if (!(q->slots[i].rgba = malloc((size_t)d->width * (size_t)d->height * 4)))
-            break;
+        if (!(q->slots[i].rgba = malloc((size_t)d->width * (size_t)d->height * 4))) break;
     if (!q->slots || !q->slots[q->nslots - 1].rgba) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
         goto fail;
     }
     if (d->video) {
-        if (!(q->video = gs_video_writer_open(d->video, err)))
-            goto fail;
+        if (!(q->video = gs_video_writer_open(d->video, err))) goto fail;
         snprintf(q->codec, sizeof q->codec, "%s", gs_video_writer_codec(q->video));
     }
     pthread_mutex_init(&q->mu, NULL);
@@ -103,11 +98,9 @@ fail:
 int gs_frame_queue_push(gs_frame_queue *q, const uint8_t *rgba, const char *png_path, gs_error *err)
 {
     pthread_mutex_lock(&q->mu);
-    while (q->count == q->nslots && !q->failed)
-        pthread_cond_wait(&q->not_full, &q->mu);
+    while (q->count == q->nslots && !q->failed) pthread_cond_wait(&q->not_full, &q->mu);
     if (q->failed) {
-        if (err)
-            *err = q->err;
+        if (err) *err = q->err;
         pthread_mutex_unlock(&q->mu);
         return -1;
     }
@@ -127,22 +120,19 @@ int gs_frame_queue_finish(gs_frame_queue *q, int abort, gs_error *err)
 {
     pthread_mutex_lock(&q->mu);
     q->closing = 1;
-    if (abort)
-        q->failed = q->failed ? q->failed : 2;
+    if (abort) q->failed = q->failed ? q->failed : 2;
     pthread_cond_signal(&q->not_empty);
     pthread_mutex_unlock(&q->mu);
     pthread_join(q->worker, NULL);
     int rc = 0;
     if (q->failed == 1) {
-        if (err)
-            *err = q->err;
+        if (err) *err = q->err;
         rc = -1;
     }
     gs_error e;
     memset(&e, 0, sizeof e);
     if (gs_video_writer_close(q->video, abort || rc != 0, &e) != 0 && rc == 0) {
-        if (err)
-            *err = e;
+        if (err) *err = e;
         rc = -1;
     }
     for (int i = 0; i < q->nslots; i++) free(q->slots[i].rgba);

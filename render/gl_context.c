@@ -1,5 +1,5 @@
 /* gl_context: the backend-independent part of the context interface. */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE     200809L
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -39,8 +39,7 @@ gs_gl_context *gs_gl_context_make(const gs_gl_context_desc *desc, gs_error *err)
 {
     /* Pixels differ between Mesa drivers (softpipe has no MSAA); pin the one
      * the image tests were made with, but respect an explicit choice. */
-    if (!getenv("GALLIUM_DRIVER"))
-        setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+    if (!getenv("GALLIUM_DRIVER")) setenv("GALLIUM_DRIVER", "llvmpipe", 0);
     gs_gl_context *ctx = calloc(1, sizeof *ctx);
     if (!ctx) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
@@ -60,8 +59,7 @@ gs_gl_context *gs_gl_context_make(const gs_gl_context_desc *desc, gs_error *err)
 
 void gs_gl_context_free(gs_gl_context *ctx)
 {
-    if (!ctx)
-        return;
+    if (!ctx) return;
     if (ctx->backend == GS_GL_BACKEND_EGL)
         gs_gl_egl_free(ctx->impl);
     else
@@ -71,8 +69,7 @@ void gs_gl_context_free(gs_gl_context *ctx)
 
 int gs_gl_context_make_current(gs_gl_context *ctx)
 {
-    return ctx->backend == GS_GL_BACKEND_EGL ? gs_gl_egl_make_current(ctx->impl)
-                                             : gs_gl_osmesa_make_current(ctx->impl);
+    return ctx->backend == GS_GL_BACKEND_EGL ? gs_gl_egl_make_current(ctx->impl) : gs_gl_osmesa_make_current(ctx->impl);
 }
 
 const char *gs_gl_context_renderer(const gs_gl_context *ctx) { return ctx->renderer; }

@@ -8,14 +8,11 @@
 
 #include "../sim/error.h"
 
-typedef enum gs_gl_backend {
-    GS_GL_BACKEND_OSMESA = 0,
-    GS_GL_BACKEND_EGL
-} gs_gl_backend;
+typedef enum gs_gl_backend { GS_GL_BACKEND_OSMESA = 0, GS_GL_BACKEND_EGL } gs_gl_backend;
 
 typedef struct gs_gl_context_desc {
     gs_gl_backend backend;
-    int width, height;          /* the default framebuffer (OSMesa); 0 -> 16 x 16 */
+    int width, height; /* the default framebuffer (OSMesa); 0 -> 16 x 16 */
 } gs_gl_context_desc;
 
 typedef struct gs_gl_context gs_gl_context;

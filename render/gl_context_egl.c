@@ -16,33 +16,27 @@ static EGLDisplay open_display(void)
 {
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_display =
         (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
-    if (!get_display)
-        return EGL_NO_DISPLAY;
+    if (!get_display) return EGL_NO_DISPLAY;
     EGLint major, minor;
     EGLDisplay dpy = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
-    if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor))
-        return dpy;
-    PFNEGLQUERYDEVICESEXTPROC query_devices =
-        (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
-    if (!query_devices)
-        return EGL_NO_DISPLAY;
+    if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) return dpy;
+    PFNEGLQUERYDEVICESEXTPROC query_devices = (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
+    if (!query_devices) return EGL_NO_DISPLAY;
     EGLDeviceEXT devices[16];
     EGLint n = 0;
-    if (!query_devices(16, devices, &n))
-        return EGL_NO_DISPLAY;
+    if (!query_devices(16, devices, &n)) return EGL_NO_DISPLAY;
     for (EGLint i = 0; i < n; i++) {
         dpy = get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], NULL);
-        if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor))
-            return dpy;
+        if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) return dpy;
     }
     return EGL_NO_DISPLAY;
 }
 
 void *gs_gl_egl_make(gs_error *err)
 {
-    static const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    static const EGLint attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     egl_impl *e = calloc(1, sizeof *e);
     if (!e) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
@@ -83,12 +77,10 @@ int gs_gl_egl_make_current(void *impl)
 void gs_gl_egl_free(void *impl)
 {
     egl_impl *e = impl;
-    if (!e)
-        return;
+    if (!e) return;
     if (e->dpy != EGL_NO_DISPLAY) {
         eglMakeCurrent(e->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        if (e->ctx != EGL_NO_CONTEXT)
-            eglDestroyContext(e->dpy, e->ctx);
+        if (e->ctx != EGL_NO_CONTEXT) eglDestroyContext(e->dpy, e->ctx);
         /* no eglTerminate: the display is one per process, shared by every
          * renderer in it, and terminating it would pull the driver out from
          * under the others */

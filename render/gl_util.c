@@ -5,8 +5,7 @@
 
 #include "gl_util.h"
 
-static GLuint compile(GLenum type, const char *label, const char *const *parts, int nparts,
-                      gs_error *err)
+static GLuint compile(GLenum type, const char *label, const char *const *parts, int nparts, gs_error *err)
 {
     GLuint sh = glCreateShader(type);
     glShaderSource(sh, nparts, parts, NULL);
@@ -23,15 +22,13 @@ static GLuint compile(GLenum type, const char *label, const char *const *parts, 
     return sh;
 }
 
-GLuint gs_gl_program_from_source(const char *label, const char *vert_src, const char *frag_src,
-                                 gs_error *err)
+GLuint gs_gl_program_from_source(const char *label, const char *vert_src, const char *frag_src, gs_error *err)
 {
     const char *common = gs_render_asset("common.glsl", NULL);
     const char *vparts[] = {"#version 330 core\n", common ? common : "", "\n#line 1\n", vert_src};
     const char *fparts[] = {"#version 330 core\n", common ? common : "", "\n#line 1\n", frag_src};
     GLuint vs = compile(GL_VERTEX_SHADER, label, vparts, 4, err);
-    if (!vs)
-        return 0;
+    if (!vs) return 0;
     GLuint fs = compile(GL_FRAGMENT_SHADER, label, fparts, 4, err);
     if (!fs) {
         glDeleteShader(vs);
@@ -59,8 +56,7 @@ GLuint gs_gl_program_make(const char *vert_name, const char *frag_name, gs_error
 {
     const char *vs = gs_render_asset(vert_name, NULL), *fs = gs_render_asset(frag_name, NULL);
     if (!vs || !fs) {
-        gs_error_set(err, GS_ERR_INTERNAL, vs ? frag_name : vert_name, 0, "",
-                     "shader not embedded in this build");
+        gs_error_set(err, GS_ERR_INTERNAL, vs ? frag_name : vert_name, 0, "", "shader not embedded in this build");
         return 0;
     }
     char label[128];

@@ -16,7 +16,6 @@ const char *gs_render_asset(const char *name, size_t *size);
  * files and links them. 0 with err (the GL info log in the message) on failure. */
 GLuint gs_gl_program_make(const char *vert_name, const char *frag_name, gs_error *err);
 /* Compiles and links given sources (for tests of the error path). */
-GLuint gs_gl_program_from_source(const char *label, const char *vert_src, const char *frag_src,
-                                 gs_error *err);
+GLuint gs_gl_program_from_source(const char *label, const char *vert_src, const char *frag_src, gs_error *err);
 
 #endif

@@ -15,7 +15,7 @@
 struct gs_hud {
     gs_hud_desc desc;
     char title[128];
-    double px;                  /* font size, px */
+    double px; /* font size, px */
     cairo_surface_t *info, *bar, *scale;
     int info_w, info_h, bar_w, bar_h, scale_w, scale_h;
     PangoFontDescription *font, *font_small;
@@ -92,13 +92,11 @@ static void draw_bar(gs_hud *h)
 gs_hud *gs_hud_make(const gs_hud_desc *desc)
 {
     gs_hud *h = calloc(1, sizeof *h);
-    if (!h)
-        return NULL;
+    if (!h) return NULL;
     h->desc = *desc;
     snprintf(h->title, sizeof h->title, "%s", desc->title ? desc->title : "");
     h->desc.title = h->title;
-    if (h->desc.tension_max_n <= 0)
-        h->desc.tension_max_n = 1000;
+    if (h->desc.tension_max_n <= 0) h->desc.tension_max_n = 1000;
     h->px = desc->height / 42.0 < 7.0 ? 7.0 : desc->height / 42.0;
     h->font = pango_font_description_from_string("DejaVu Sans");
     pango_font_description_set_absolute_size(h->font, h->px * PANGO_SCALE);
@@ -121,8 +119,7 @@ gs_hud *gs_hud_make(const gs_hud_desc *desc)
 
 void gs_hud_free(gs_hud *h)
 {
-    if (!h)
-        return;
+    if (!h) return;
     cairo_surface_destroy(h->info);
     cairo_surface_destroy(h->bar);
     cairo_surface_destroy(h->scale);
@@ -154,14 +151,13 @@ static void draw_info(gs_hud *h, const gs_sample *s)
         snprintf(head, sizeof head, "SF %05.1f°  SG %05.1f°  (target %05.1f°)", deg360(s->sf.heading_rad),
                  deg360(s->sg.heading_rad), deg360(s->heading_target_rad));
     else
-        snprintf(head, sizeof head, "SF %05.1f°  SG %05.1f°", deg360(s->sf.heading_rad),
-                 deg360(s->sg.heading_rad));
+        snprintf(head, sizeof head, "SF %05.1f°  SG %05.1f°", deg360(s->sf.heading_rad), deg360(s->sg.heading_rad));
     const char *slack = s->tension_n <= 0.0 ? "  <span foreground='#ff9a33'>slack</span>" : "";
-    int n = snprintf(buf, sizeof buf, "%s%s%s<b>t = %.2f s</b>\nSea  %s\nSG speed  %.3f m/s\n"
+    int n = snprintf(buf, sizeof buf,
+                     "%s%s%s<b>t = %.2f s</b>\nSea  %s\nSG speed  %.3f m/s\n"
                      "Heading  %s\nRudder  %+.1f°    Foils  %+.1f°\nTension  %.0f N%s",
-                     h->title[0] ? "<b>" : "", h->title, h->title[0] ? "</b>\n" : "", s->t_s, sea,
-                     sg_speed, head, s->rudder_rad / GS_DEG, s->foil_pitch_rad / GS_DEG,
-                     s->tension_n, slack);
+                     h->title[0] ? "<b>" : "", h->title, h->title[0] ? "</b>\n" : "", s->t_s, sea, sg_speed, head,
+                     s->rudder_rad / GS_DEG, s->foil_pitch_rad / GS_DEG, s->tension_n, slack);
     (void)n;
     PangoLayout *l = layout_for(cr, h->font, buf);
     pango_layout_set_spacing(l, (int)(px * 0.25 * PANGO_SCALE));
@@ -191,12 +187,10 @@ static void draw_scale(gs_hud *h, double m_per_px)
     for (double p = 1e-2; p < 1e5; p *= 10.0)
         for (int k = 0; k < 3; k++) {
             double c = p * (k == 0 ? 1 : k == 1 ? 2 : 5);
-            if (c <= want)
-                len = c;
+            if (c <= want) len = c;
         }
     double px = h->px, w = len / m_per_px, x0 = px * 0.6, y0 = h->scale_h - px * 0.8;
-    if (w > h->scale_w - 2 * x0)
-        w = h->scale_w - 2 * x0;
+    if (w > h->scale_w - 2 * x0) w = h->scale_w - 2 * x0;
     cairo_set_source_rgba(cr, 0.02, 0.05, 0.08, 0.55);
     rounded_rect(cr, 0, 0, w + 2 * x0, h->scale_h, px * 0.4);
     cairo_fill(cr);
@@ -214,15 +208,13 @@ void gs_hud_draw(gs_hud *h, uint8_t *rgba, const gs_sample *s, double m_per_px)
 {
     int W = h->desc.width, H = h->desc.height, m = (int)(h->px * 0.8);
     draw_info(h, s);
-    gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->info),
-                      cairo_image_surface_get_stride(h->info), h->info_w, h->info_h, m, m);
-    gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->bar),
-                      cairo_image_surface_get_stride(h->bar), h->bar_w, h->bar_h,
-                      W - h->bar_w - m, m);
+    gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->info), cairo_image_surface_get_stride(h->info),
+                      h->info_w, h->info_h, m, m);
+    gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->bar), cairo_image_surface_get_stride(h->bar),
+                      h->bar_w, h->bar_h, W - h->bar_w - m, m);
     if (m_per_px > 0) {
         draw_scale(h, m_per_px);
-        gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->scale),
-                          cairo_image_surface_get_stride(h->scale), h->scale_w, h->scale_h, m,
-                          H - h->scale_h - m);
+        gs_compose_argb32(rgba, W, H, cairo_image_surface_get_data(h->scale), cairo_image_surface_get_stride(h->scale),
+                          h->scale_w, h->scale_h, m, H - h->scale_h - m);
     }
 }

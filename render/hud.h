@@ -9,8 +9,8 @@
 #include "../sim/record.h"
 
 typedef struct gs_hud_desc {
-    int width, height;          /* of the frame */
-    const char *title;          /* first line; NULL -> none */
+    int width, height; /* of the frame */
+    const char *title; /* first line; NULL -> none */
     double hs_m, tp_s;
     double tension_max_n;
 } gs_hud_desc;

@@ -7,7 +7,7 @@
 
 typedef struct fvec {
     float *a;
-    int n, cap;   /* in floats */
+    int n, cap; /* in floats */
 } fvec;
 
 static int fvec_push(fvec *v, const float *x, int k)
@@ -16,8 +16,7 @@ static int fvec_push(fvec *v, const float *x, int k)
         int cap = v->cap ? v->cap * 2 : 1024;
         while (cap < v->n + k) cap *= 2;
         float *a = realloc(v->a, sizeof(float) * (size_t)cap);
-        if (!a)
-            return -1;
+        if (!a) return -1;
         v->a = a;
         v->cap = cap;
     }
@@ -32,14 +31,11 @@ static int parse_corner(const char *tok, int *vi, int *ni)
     char *end;
     *vi = (int)strtol(tok, &end, 10);
     *ni = 0;
-    if (end == tok)
-        return -1;
+    if (end == tok) return -1;
     if (*end == '/') {
         end++;
-        if (*end != '/')
-            strtol(end, &end, 10);
-        if (*end == '/')
-            *ni = (int)strtol(end + 1, &end, 10);
+        if (*end != '/') strtol(end, &end, 10);
+        if (*end == '/') *ni = (int)strtol(end + 1, &end, 10);
     }
     return 0;
 }
@@ -47,11 +43,9 @@ static int parse_corner(const char *tok, int *vi, int *ni)
 static int emit(fvec *out, const fvec *pos, const fvec *nrm, int vi, int ni)
 {
     float v[6] = {0, 0, 0, 0, 0, 1};
-    if (vi < 1 || vi * 3 > pos->n || ni < 0 || ni * 3 > nrm->n)
-        return -1;
+    if (vi < 1 || vi * 3 > pos->n || ni < 0 || ni * 3 > nrm->n) return -1;
     memcpy(v, pos->a + (vi - 1) * 3, sizeof(float) * 3);
-    if (ni > 0)
-        memcpy(v + 3, nrm->a + (ni - 1) * 3, sizeof(float) * 3);
+    if (ni > 0) memcpy(v + 3, nrm->a + (ni - 1) * 3, sizeof(float) * 3);
     return fvec_push(out, v, 6);
 }
 
@@ -65,8 +59,7 @@ int gs_obj_parse(const char *text, const char *name, gs_mesh_data *out, gs_error
         size_t len = eol ? (size_t)(eol - p) : strlen(p);
         char buf[512];
         line++;
-        if (len >= sizeof buf)
-            len = sizeof buf - 1;
+        if (len >= sizeof buf) len = sizeof buf - 1;
         memcpy(buf, p, len);
         buf[len] = 0;
         p = eol ? eol + 1 : p + len;
@@ -80,10 +73,8 @@ int gs_obj_parse(const char *text, const char *name, gs_mesh_data *out, gs_error
         } else if (!strncmp(buf, "f ", 2)) {
             int vi[32], ni[32], k = 0;
             for (char *tok = strtok(buf + 2, " \t\r"); tok && k < 32; tok = strtok(NULL, " \t\r"))
-                if (parse_corner(tok, &vi[k], &ni[k]) == 0)
-                    k++;
-            if (k < 3)
-                rc = gs_error_set(err, GS_ERR_INPUT, name, line, "", "face with fewer than 3 corners");
+                if (parse_corner(tok, &vi[k], &ni[k]) == 0) k++;
+            if (k < 3) rc = gs_error_set(err, GS_ERR_INPUT, name, line, "", "face with fewer than 3 corners");
             for (int j = 1; j + 1 < k && rc == 0; j++)
                 if (emit(&tri, &pos, &nrm, vi[0], ni[0]) || emit(&tri, &pos, &nrm, vi[j], ni[j]) ||
                     emit(&tri, &pos, &nrm, vi[j + 1], ni[j + 1]))
@@ -94,8 +85,7 @@ int gs_obj_parse(const char *text, const char *name, gs_mesh_data *out, gs_error
     free(nrm.a);
     if (rc != 0 || tri.n == 0) {
         free(tri.a);
-        if (rc == 0)
-            rc = gs_error_set(err, GS_ERR_INPUT, name, 0, "", "no triangles");
+        if (rc == 0) rc = gs_error_set(err, GS_ERR_INPUT, name, 0, "", "no triangles");
         return rc;
     }
     out->vertices = tri.a;

@@ -7,8 +7,8 @@
 #include "../sim/error.h"
 
 typedef struct gs_mesh_data {
-    float *vertices;   /* 6 floats per vertex: position, normal */
-    int count;         /* vertices (3 per triangle) */
+    float *vertices; /* 6 floats per vertex: position, normal */
+    int count;       /* vertices (3 per triangle) */
 } gs_mesh_data;
 
 /* Parses OBJ text; name is used in error messages (file:line). */

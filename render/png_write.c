@@ -14,8 +14,7 @@ int gs_png_write(const char *path, const uint8_t *rgba, int w, int h, int level,
     char tmp[1100];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     FILE *f = fopen(tmp, "wb");
-    if (!f)
-        return gs_error_set(err, GS_ERR_IO, path, 0, "", "cannot write: %s", strerror(errno));
+    if (!f) return gs_error_set(err, GS_ERR_IO, path, 0, "", "cannot write: %s", strerror(errno));
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     png_bytep *rows = malloc(sizeof(png_bytep) * (size_t)h);

@@ -8,8 +8,7 @@
 #include "../sim/error.h"
 
 /* level: zlib level 0..9 (-1 -> 3, fast and still small). */
-int gs_png_write(const char *path, const uint8_t *rgba, int width, int height, int level,
-                 gs_error *err);
+int gs_png_write(const char *path, const uint8_t *rgba, int width, int height, int level, gs_error *err);
 /* Reads an 8-bit RGBA/RGB PNG into a malloc'd RGBA buffer (for tests). */
 int gs_png_read(const char *path, uint8_t **rgba, int *width, int *height, gs_error *err);
 

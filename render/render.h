@@ -23,22 +23,21 @@
 
 /* Composition hook (issue 4: figure insets): called with the finished frame
  * (HUD included) before it is returned; draw into rgba (top row first). */
-typedef void (*gs_frame_overlay_fn)(void *user, uint8_t *rgba, int width, int height,
-                                    const gs_sample *s);
+typedef void (*gs_frame_overlay_fn)(void *user, uint8_t *rgba, int width, int height, const gs_sample *s);
 
 typedef struct gs_render_desc {
-    int width, height;          /* even, >= 16; required */
+    int width, height; /* even, >= 16; required */
     gs_gl_backend backend;
     gs_camera_desc camera;
     gs_sea_mesh_desc sea;
-    int msaa;                   /* samples: 0 -> min(4, GL_MAX_SAMPLES); 1 = none */
-    double tension_max_n;       /* top of the colour bar; 0 -> 1000 */
-    double sun_elevation_deg;   /* 0 -> 40 */
-    double sun_azimuth_deg;     /* compass bearing of the sun; 0 -> 140 (south-east) */
-    int hud;                    /* -1 none, 0/1 drawn */
-    const gs_vehicle *vehicle;  /* draft, umbilical length; NULL or unresolved -> paper */
-    double hs_m, tp_s;          /* sea state for the HUD text (0 = calm) */
-    const char *title;          /* HUD title line, e.g. the scene name; NULL -> none */
+    int msaa;                  /* samples: 0 -> min(4, GL_MAX_SAMPLES); 1 = none */
+    double tension_max_n;      /* top of the colour bar; 0 -> 1000 */
+    double sun_elevation_deg;  /* 0 -> 40 */
+    double sun_azimuth_deg;    /* compass bearing of the sun; 0 -> 140 (south-east) */
+    int hud;                   /* -1 none, 0/1 drawn */
+    const gs_vehicle *vehicle; /* draft, umbilical length; NULL or unresolved -> paper */
+    double hs_m, tp_s;         /* sea state for the HUD text (0 = calm) */
+    const char *title;         /* HUD title line, e.g. the scene name; NULL -> none */
     gs_frame_overlay_fn overlay;
     void *overlay_user;
 } gs_render_desc;
@@ -48,12 +47,11 @@ typedef struct gs_renderer gs_renderer;
 gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err);
 void gs_renderer_free(gs_renderer *r);
 /* Renders the state s (at time s->t_s) on the sea wf into rgba. */
-int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s,
-                      uint8_t *rgba, gs_error *err);
+int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, uint8_t *rgba, gs_error *err);
 /* The same, told the state of the next frame: its sea is then computed
  * while this frame is rasterized (the frames are identical either way). */
-int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s,
-                            const gs_sample *next, uint8_t *rgba, gs_error *err);
+int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, const gs_sample *next,
+                            uint8_t *rgba, gs_error *err);
 /* The camera as placed for the last frame (for projecting points). */
 const gs_camera *gs_renderer_camera(const gs_renderer *r);
 /* Forget camera smoothing and the trail (start of a new sequence). */

@@ -18,23 +18,21 @@ static double wall_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc *sim,
-                                 gs_render_desc *d, gs_error *err)
+int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc *sim, gs_render_desc *d, gs_error *err)
 {
     memset(d, 0, sizeof *d);
     d->width = rs->width > 0 ? rs->width : 1280;
     d->height = rs->height > 0 ? rs->height : 720;
-    if (d->width % 2 || d->height % 2 || d->width < 16 || d->height < 16 || d->width > 8192 ||
-        d->height > 8192)
+    if (d->width % 2 || d->height % 2 || d->width < 16 || d->height < 16 || d->width > 8192 || d->height > 8192)
         return gs_error_set(err, GS_ERR_INPUT, "", 0, d->width % 2 ? "render.width" : "render.height",
-                            "frame size %d x %d: width and height must be even, 16 to 8192 pixels",
-                            d->width, d->height);
+                            "frame size %d x %d: width and height must be even, 16 to 8192 pixels", d->width,
+                            d->height);
     if (gs_camera_kind_parse(rs->camera, &d->camera.kind) != 0)
         return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.camera",
                             "unknown camera '%s' (follow, side, top, underwater)", rs->camera);
     if (gs_gl_backend_parse(rs->backend, &d->backend) != 0)
-        return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.backend",
-                            "unknown backend '%s' (osmesa, egl)", rs->backend);
+        return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.backend", "unknown backend '%s' (osmesa, egl)",
+                            rs->backend);
     if (rs->layout[0] && strcmp(rs->layout, "plain") && strcmp(rs->layout, "figure"))
         return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.layout", "unknown layout '%s' (plain, figure)",
                             rs->layout);
@@ -45,8 +43,7 @@ int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc
     d->tension_max_n = rs->tension_max_n;
     d->vehicle = &sim->vehicle;
     d->hs_m = sim->sea.hs_m;
-    d->tp_s = sim->sea.peak_frequency_rad_s > 0 ? 2.0 * GS_PI / sim->sea.peak_frequency_rad_s
-                                                : sim->sea.peak_period_s;
+    d->tp_s = sim->sea.peak_frequency_rad_s > 0 ? 2.0 * GS_PI / sim->sea.peak_frequency_rad_s : sim->sea.peak_period_s;
     return 0;
 }
 
@@ -55,27 +52,21 @@ long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim,
     double fps = rs->fps > 0 ? rs->fps : 30.0;
     double start = rs->start_s > 0 ? rs->start_s : 0.0;
     double end = rs->end_s > 0 && rs->end_s < sim->duration_s ? rs->end_s : sim->duration_s;
-    if (t0)
-        *t0 = start;
-    if (end <= start)
-        return 0;
+    if (t0) *t0 = start;
+    if (end <= start) return 0;
     return (long)floor((end - start) * fps + 0.5);
 }
 
-static int is_figure_layout(const gs_render_settings *rs)
-{
-    return strcmp(rs->layout, "figure") == 0;
-}
+static int is_figure_layout(const gs_render_settings *rs) { return strcmp(rs->layout, "figure") == 0; }
 
 /* The figure panels' axes span the whole run, so the run is simulated once
  * before the frames are (a fraction of a second for the paper's 200 s
  * runs); the frame pass repeats it step for step. */
-static gs_figure_layout *figure_layout_for(const gs_sim_desc *simd, int width, int height,
-                                           const char *name, gs_error *err)
+static gs_figure_layout *figure_layout_for(const gs_sim_desc *simd, int width, int height, const char *name,
+                                           gs_error *err)
 {
     gs_sim *sim = gs_sim_make(simd, err);
-    if (!sim)
-        return NULL;
+    if (!sim) return NULL;
     gs_record rec;
     gs_record_init(&rec);
     gs_figure_layout *fl = NULL;
@@ -110,10 +101,8 @@ static int stepper_start(stepper *st, gs_sim *sim, gs_record *rec, gs_error *err
     st->sim = sim;
     st->rec = rec;
     st->out_every = (long)floor(d->output_period_s / d->dt_s + 0.5);
-    if (st->out_every < 1)
-        st->out_every = 1;
-    if (stepper_record(st, err))
-        return -1;
+    if (st->out_every < 1) st->out_every = 1;
+    if (stepper_record(st, err)) return -1;
     st->prev = st->cur;
     return 0;
 }
@@ -121,8 +110,7 @@ static int stepper_start(stepper *st, gs_sim *sim, gs_record *rec, gs_error *err
 static int stepper_step(stepper *st, gs_error *err)
 {
     st->prev = st->cur;
-    if (gs_sim_step(st->sim, err))
-        return -1;
+    if (gs_sim_step(st->sim, err)) return -1;
     return stepper_record(st, err);
 }
 
@@ -130,8 +118,7 @@ static int stepper_step(stepper *st, gs_error *err)
 static int stepper_sample_at(stepper *st, double t, gs_sample *out, gs_error *err)
 {
     while (st->cur.t_s < t - 1e-9 && !gs_sim_done(st->sim))
-        if (stepper_step(st, err))
-            return -1;
+        if (stepper_step(st, err)) return -1;
     if (st->cur.t_s <= t + 1e-9 || st->prev.t_s >= st->cur.t_s)
         *out = st->cur;
     else
@@ -143,21 +130,17 @@ static int stepper_sample_at(stepper *st, double t, gs_sample *out, gs_error *er
 static int stepper_finish(stepper *st, gs_error *err)
 {
     while (!gs_sim_done(st->sim))
-        if (stepper_step(st, err))
-            return -1;
-    if (st->rec)
-        st->rec->steps = *gs_sim_step_stats(st->sim);
+        if (stepper_step(st, err)) return -1;
+    if (st->rec) st->rec->steps = *gs_sim_step_stats(st->sim);
     return 0;
 }
 
-int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_result *res,
-                  gs_error *err)
+int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_result *res, gs_error *err)
 {
     double t_start = wall_now();
     memset(res, 0, sizeof *res);
     gs_render_desc rd;
-    if (gs_render_desc_from_settings(d->settings, d->sim, &rd, err))
-        return -1;
+    if (gs_render_desc_from_settings(d->settings, d->sim, &rd, err)) return -1;
     rd.title = d->title;
     rd.overlay = d->overlay;
     rd.overlay_user = d->overlay_user;
@@ -169,8 +152,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     int frame_w = rd.width, frame_h = rd.height;
     gs_figure_layout *fig = NULL;
     if (is_figure_layout(d->settings)) {
-        if (!(fig = figure_layout_for(d->sim, frame_w, frame_h, d->title, err)))
-            return -1;
+        if (!(fig = figure_layout_for(d->sim, frame_w, frame_h, d->title, err))) return -1;
         gs_figure_layout_view_size(fig, &rd.width, &rd.height);
     }
 
@@ -179,7 +161,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
         gs_figure_layout_free(fig);
         return -1;
     }
-    rd.vehicle = &gs_sim_get_desc(sim)->vehicle;   /* defaults resolved */
+    rd.vehicle = &gs_sim_get_desc(sim)->vehicle; /* defaults resolved */
     gs_renderer *r = gs_renderer_make(&rd, err);
     if (!r) {
         gs_figure_layout_free(fig);
@@ -188,18 +170,20 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     }
     snprintf(res->gl_renderer, sizeof res->gl_renderer, "%s", gs_renderer_gl_renderer(r));
     snprintf(res->gl_version, sizeof res->gl_version, "%s", gs_renderer_gl_version(r));
-    gs_video_desc vd = {.path = d->video_path, .width = frame_w, .height = frame_h, .fps = fps,
-                        .codec = d->settings->codec, .crf = d->settings->crf,
+    gs_video_desc vd = {.path = d->video_path,
+                        .width = frame_w,
+                        .height = frame_h,
+                        .fps = fps,
+                        .codec = d->settings->codec,
+                        .crf = d->settings->crf,
                         .preset = d->settings->preset};
     gs_frame_queue_desc qd = {.width = frame_w, .height = frame_h, .video = d->video_path ? &vd : NULL};
     uint8_t *rgba = malloc((size_t)frame_w * (size_t)frame_h * 4);
     uint8_t *view = fig ? malloc((size_t)rd.width * (size_t)rd.height * 4) : rgba;
     gs_frame_queue *q = rgba && view ? gs_frame_queue_make(&qd, err) : NULL;
     if (!q) {
-        if (!rgba || !view)
-            gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
-        if (view != rgba)
-            free(view);
+        if (!rgba || !view) gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+        if (view != rgba) free(view);
         free(rgba);
         gs_figure_layout_free(fig);
         gs_renderer_free(r);
@@ -213,16 +197,12 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     const gs_wave_field *wf = gs_sim_get_wave_field(sim);
     int every = d->png_every > 0 ? d->png_every : 1;
     gs_sample s, next;
-    if (rc == 0 && nframes > 0)
-        rc = stepper_sample_at(&st, t0, &s, err);
+    if (rc == 0 && nframes > 0) rc = stepper_sample_at(&st, t0, &s, err);
     for (long k = 0; rc == 0 && k < nframes; k++) {
         int more = k + 1 < nframes;
-        if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, err)) != 0)
-            break;
-        if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, view, err)) != 0)
-            break;
-        if (fig && (rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err)) != 0)
-            break;
+        if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, err)) != 0) break;
+        if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, view, err)) != 0) break;
+        if (fig && (rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err)) != 0) break;
         char png[1100] = "";
         if (d->png_dir && k % every == 0) {
             snprintf(png, sizeof png, "%s/frame_%06ld.png", d->png_dir, k);
@@ -230,20 +210,17 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
         }
         rc = gs_frame_queue_push(q, rgba, png[0] ? png : NULL, err);
         res->frames = k + 1;
-        if (d->progress)
-            d->progress(d->progress_user, k + 1, nframes);
+        if (d->progress) d->progress(d->progress_user, k + 1, nframes);
         s = next;
     }
-    if (rc == 0)
-        rc = stepper_finish(&st, err);
+    if (rc == 0) rc = stepper_finish(&st, err);
     gs_error qerr;
     memset(&qerr, 0, sizeof qerr);
     if (gs_frame_queue_finish(q, rc != 0, &qerr) != 0 && rc == 0) {
         *err = qerr;
         rc = -1;
     }
-    if (view != rgba)
-        free(view);
+    if (view != rgba) free(view);
     free(rgba);
     gs_figure_layout_free(fig);
     gs_renderer_free(r);
@@ -252,18 +229,15 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     return rc;
 }
 
-int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs, double t,
-                          uint8_t *rgba, gs_error *err)
+int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs, double t, uint8_t *rgba, gs_error *err)
 {
     gs_render_desc rd;
-    if (gs_render_desc_from_settings(rs, simd, &rd, err))
-        return -1;
+    if (gs_render_desc_from_settings(rs, simd, &rd, err)) return -1;
     rd.hud = -1;
     gs_figure_layout *fig = NULL;
     uint8_t *view = rgba;
     if (is_figure_layout(rs)) {
-        if (!(fig = figure_layout_for(simd, rd.width, rd.height, NULL, err)))
-            return -1;
+        if (!(fig = figure_layout_for(simd, rd.width, rd.height, NULL, err))) return -1;
         gs_figure_layout_view_size(fig, &rd.width, &rd.height);
         if (!(view = malloc((size_t)rd.width * (size_t)rd.height * 4))) {
             gs_figure_layout_free(fig);
@@ -274,22 +248,17 @@ int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs,
     gs_renderer *r = NULL;
     int rc = sim ? 0 : -1;
     if (rc == 0) {
-        rd.vehicle = &gs_sim_get_desc(sim)->vehicle;   /* defaults resolved */
+        rd.vehicle = &gs_sim_get_desc(sim)->vehicle; /* defaults resolved */
         r = gs_renderer_make(&rd, err);
         rc = r ? 0 : -1;
     }
     stepper st;
     gs_sample s;
-    if (rc == 0)
-        rc = stepper_start(&st, sim, NULL, err);
-    if (rc == 0)
-        rc = stepper_sample_at(&st, t, &s, err);
-    if (rc == 0)
-        rc = gs_renderer_frame(r, gs_sim_get_wave_field(sim), &s, view, err);
-    if (rc == 0 && fig)
-        rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err);
-    if (view != rgba)
-        free(view);
+    if (rc == 0) rc = stepper_start(&st, sim, NULL, err);
+    if (rc == 0) rc = stepper_sample_at(&st, t, &s, err);
+    if (rc == 0) rc = gs_renderer_frame(r, gs_sim_get_wave_field(sim), &s, view, err);
+    if (rc == 0 && fig) rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err);
+    if (view != rgba) free(view);
     gs_figure_layout_free(fig);
     gs_renderer_free(r);
     gs_sim_free(sim);

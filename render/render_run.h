@@ -14,8 +14,8 @@
 
 /* The scene's render: section -> renderer desc (camera and backend names
  * checked; err->key names the render.* key). */
-int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc *sim,
-                                 gs_render_desc *out, gs_error *err);
+int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc *sim, gs_render_desc *out,
+                                 gs_error *err);
 /* Number of frames and the first frame's time for these settings. */
 long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim, double *t0_s);
 
@@ -24,15 +24,15 @@ typedef void (*gs_render_progress_fn)(void *user, long frames_done, long frames_
 typedef struct gs_render_run_desc {
     const gs_sim_desc *sim;
     const gs_render_settings *settings;
-    const char *title;          /* HUD title (scene name) */
-    const char *video_path;     /* NULL: no video */
-    const char *png_dir;        /* NULL: no PNGs; else frames go to png_dir/frame_NNNNNN.png */
-    int png_every;              /* every k-th frame (1 = all) */
+    const char *title;      /* HUD title (scene name) */
+    const char *video_path; /* NULL: no video */
+    const char *png_dir;    /* NULL: no PNGs; else frames go to png_dir/frame_NNNNNN.png */
+    int png_every;          /* every k-th frame (1 = all) */
     gs_render_progress_fn progress;
     void *progress_user;
     gs_frame_overlay_fn overlay;
     void *overlay_user;
-    int msaa;                   /* samples: 0 -> 4 (clamped to GL_MAX_SAMPLES); 1 = none */
+    int msaa; /* samples: 0 -> 4 (clamped to GL_MAX_SAMPLES); 1 = none */
 } gs_render_run_desc;
 
 typedef struct gs_render_run_result {
@@ -45,13 +45,12 @@ typedef struct gs_render_run_result {
 
 /* Runs the pipeline; rec (initialised by the caller) receives the run's
  * samples and step statistics exactly as gs_sim_run would. 0 or -1 with err. */
-int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_result *res,
-                  gs_error *err);
+int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_result *res, gs_error *err);
 
 /* Simulates from 0 to t_s and renders that instant into rgba
  * (width*height*4, top row first), without the HUD (text is a separate
  * concern for image baselines) and with the camera unsmoothed. */
-int gs_render_scene_frame(const gs_sim_desc *sim, const gs_render_settings *rs, double t_s,
-                          uint8_t *rgba, gs_error *err);
+int gs_render_scene_frame(const gs_sim_desc *sim, const gs_render_settings *rs, double t_s, uint8_t *rgba,
+                          gs_error *err);
 
 #endif

@@ -45,8 +45,7 @@ static int make_fbos(gs_renderer *r, gs_error *err)
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     int want = r->desc.msaa > 0 ? r->desc.msaa : 4;
     r->samples = want < max_samples ? want : max_samples;
-    if (r->samples < 1)
-        r->samples = 1;
+    if (r->samples < 1) r->samples = 1;
     glGenFramebuffers(1, &r->fbo_ms);
     glGenRenderbuffers(1, &r->rb_color_ms);
     glGenRenderbuffers(1, &r->rb_depth_ms);
@@ -55,8 +54,7 @@ static int make_fbos(gs_renderer *r, gs_error *err)
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples > 1 ? r->samples : 0, GL_RGBA8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_ms);
     glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_ms);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples > 1 ? r->samples : 0,
-                                     GL_DEPTH24_STENCIL8, w, h);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples > 1 ? r->samples : 0, GL_DEPTH24_STENCIL8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth_ms);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "render", "multisampled framebuffer incomplete (%d samples)",
@@ -74,11 +72,10 @@ static int make_fbos(gs_renderer *r, gs_error *err)
 
 gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
 {
-    if (desc->width < 16 || desc->height < 16 || desc->width % 2 || desc->height % 2 ||
-        desc->width > 8192 || desc->height > 8192) {
+    if (desc->width < 16 || desc->height < 16 || desc->width % 2 || desc->height % 2 || desc->width > 8192 ||
+        desc->height > 8192) {
         gs_error_set(err, GS_ERR_INPUT, "", 0, "render.width",
-                     "frame size %d x %d: width and height must be even, 16 to 8192", desc->width,
-                     desc->height);
+                     "frame size %d x %d: width and height must be even, 16 to 8192", desc->width, desc->height);
         return NULL;
     }
     gs_renderer *r = calloc(1, sizeof *r);
@@ -88,10 +85,8 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
     }
     r->desc = *desc;
     /* an unresolved (zero) vehicle means the paper's, as in gs_sim_make */
-    r->vehicle = desc->vehicle && desc->vehicle->umbilical.length_m > 0 ? *desc->vehicle
-                                                                        : gs_vehicle_paper();
-    if (r->desc.tension_max_n <= 0)
-        r->desc.tension_max_n = 1000.0;
+    r->vehicle = desc->vehicle && desc->vehicle->umbilical.length_m > 0 ? *desc->vehicle : gs_vehicle_paper();
+    if (r->desc.tension_max_n <= 0) r->desc.tension_max_n = 1000.0;
     double sun_el = (desc->sun_elevation_deg != 0 ? desc->sun_elevation_deg : 40.0) * GS_DEG;
     double sun_az = (desc->sun_azimuth_deg != 0 ? desc->sun_azimuth_deg : 140.0) * GS_DEG;
     r->readback = malloc((size_t)desc->width * (size_t)desc->height * 4);
@@ -102,15 +97,16 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
         goto fail;
     }
     gs_gl_context_desc cd = {.backend = desc->backend, .width = 16, .height = 16};
-    if (!(r->ctx = gs_gl_context_make(&cd, err)))
-        goto fail;
-    if (gs_scene_gl_make(&r->gl, &r->sea, sun_el, sun_az, err) != 0 || make_fbos(r, err) != 0)
-        goto fail;
+    if (!(r->ctx = gs_gl_context_make(&cd, err))) goto fail;
+    if (gs_scene_gl_make(&r->gl, &r->sea, sun_el, sun_az, err) != 0 || make_fbos(r, err) != 0) goto fail;
     gs_camera_init(&r->cam, &desc->camera, desc->width, desc->height);
     if (desc->hud >= 0) {
-        gs_hud_desc hd = {.width = desc->width, .height = desc->height, .title = desc->title,
+        gs_hud_desc hd = {.width = desc->width,
+                          .height = desc->height,
+                          .title = desc->title,
                           .hs_m = desc->hs_m,
-                          .tp_s = desc->tp_s, .tension_max_n = r->desc.tension_max_n};
+                          .tp_s = desc->tp_s,
+                          .tension_max_n = r->desc.tension_max_n};
         if (!(r->hud = gs_hud_make(&hd))) {
             gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "HUD could not be created");
             goto fail;
@@ -124,10 +120,8 @@ fail:
 
 void gs_renderer_free(gs_renderer *r)
 {
-    if (!r)
-        return;
-    if (r->pre_running)
-        pthread_join(r->pre_tid, NULL);
+    if (!r) return;
+    if (r->pre_running) pthread_join(r->pre_tid, NULL);
     if (r->ctx) {
         gs_gl_context_make_current(r->ctx);
         gs_scene_gl_free(&r->gl);
@@ -156,8 +150,7 @@ void gs_renderer_reset(gs_renderer *r)
 }
 
 /* Body-to-camera-relative matrix: body x -> fwd, z (down) -> -up, y = z x x. */
-static void body_matrix(const double pos_gl[3], const double eye[3], const double fwd[3],
-                        const double up[3], mat4 out)
+static void body_matrix(const double pos_gl[3], const double eye[3], const double fwd[3], const double up[3], mat4 out)
 {
     double f[3], u[3], y[3];
     memcpy(u, up, sizeof u);
@@ -239,8 +232,7 @@ static int pose_bodies(gs_renderer *r, const gs_wave_field *wf, const gs_sample 
             glm_mat4_copy(m, part);
             glm_translate(part, (vec3){0.75f - 0.30f * k, 0.2f * side, 0.0f});
             glm_rotate_y(part, (float)s->foil_pitch_rad, part);
-            if (side < 0)
-                glm_scale(part, (vec3){1.0f, -1.0f, 1.0f});
+            if (side < 0) glm_scale(part, (vec3){1.0f, -1.0f, 1.0f});
             set_item(&items[n++], GS_MODEL_GLIDER_FOIL, part, 0.92f, 0.92f, 0.88f, 40.0f);
         }
     }
@@ -256,8 +248,7 @@ static int pose_bodies(gs_renderer *r, const gs_wave_field *wf, const gs_sample 
 
 /* Taut: a straight line. Slack: a parabolic bow of the cable's own length in
  * the vertical plane of the chord (sag from l = d + 8 s^2 / (3 d)). */
-static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[3], const double b[3],
-                       gs_tube *t)
+static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[3], const double b[3], gs_tube *t)
 {
     const double *eye = r->cam.eye_gl;
     double ch[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
@@ -267,8 +258,7 @@ static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[
     int slack = s->tension_n <= 0.0;
     if (slack && d > 1e-6 && len > d) {
         sag = sqrt(3.0 * d * (len - d) / 8.0);
-        if (sag > 0.5 * len)
-            sag = 0.5 * len;
+        if (sag > 0.5 * len) sag = 0.5 * len;
         /* bow sideways along the glider's heading, perpendicular to the chord */
         double f[3];
         heading_fwd(s->sg.heading_rad, f);
@@ -300,8 +290,7 @@ static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[
 
 static int update_trail(gs_renderer *r, const gs_sample *s)
 {
-    if (r->trail_n > 0 && s->t_s < r->trail_last_t_s)
-        r->trail_n = 0;                   /* a new sequence */
+    if (r->trail_n > 0 && s->t_s < r->trail_last_t_s) r->trail_n = 0; /* a new sequence */
     r->trail_last_t_s = s->t_s;
     if (r->trail_n == GS_TRAIL_MAX) {
         /* full: keep every second point, so long runs keep their whole track
@@ -327,8 +316,7 @@ static int update_trail(gs_renderer *r, const gs_sample *s)
 static void *prefetch_main(void *arg)
 {
     gs_renderer *r = arg;
-    r->pre_failed = gs_sea_mesh_update(&r->sea_next, r->pre_wf, r->pre_north_m, r->pre_east_m,
-                                       r->pre_t_s) != 0;
+    r->pre_failed = gs_sea_mesh_update(&r->sea_next, r->pre_wf, r->pre_north_m, r->pre_east_m, r->pre_t_s) != 0;
     return NULL;
 }
 
@@ -339,8 +327,8 @@ static int sea_for_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sampl
     if (r->pre_running) {
         pthread_join(r->pre_tid, NULL);
         r->pre_running = 0;
-        if (!r->pre_failed && r->pre_wf == wf && r->pre_t_s == s->t_s &&
-            r->pre_north_m == s->sf.north_m && r->pre_east_m == s->sf.east_m) {
+        if (!r->pre_failed && r->pre_wf == wf && r->pre_t_s == s->t_s && r->pre_north_m == s->sf.north_m &&
+            r->pre_east_m == s->sf.east_m) {
             gs_sea_mesh tmp = r->sea;
             r->sea = r->sea_next;
             r->sea_next = tmp;
@@ -360,21 +348,19 @@ static void start_prefetch(gs_renderer *r, const gs_wave_field *wf, const gs_sam
     r->pre_running = pthread_create(&r->pre_tid, NULL, prefetch_main, r) == 0;
 }
 
-int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, uint8_t *rgba,
-                      gs_error *err)
+int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, uint8_t *rgba, gs_error *err)
 {
     return gs_renderer_frame_ahead(r, wf, s, NULL, rgba, err);
 }
 
-int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s,
-                            const gs_sample *next, uint8_t *rgba, gs_error *err)
+int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, const gs_sample *next,
+                            uint8_t *rgba, gs_error *err)
 {
     int w = r->desc.width, h = r->desc.height;
     if (gs_gl_context_make_current(r->ctx) != 0)
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cannot make the GL context current");
     gs_camera_update(&r->cam, s);
-    if (sea_for_frame(r, wf, s) != 0)
-        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (sea mesh)");
+    if (sea_for_frame(r, wf, s) != 0) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (sea mesh)");
     gs_scene_gl_upload_sea(&r->gl, &r->sea, r->cam.eye_gl);
     gs_draw_item items[32];
     double sfa[3], sga[3];
@@ -392,8 +378,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
         glClearColor(0.02f, 0.13f, 0.20f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gs_scene_gl_draw(&r->gl, &r->cam, items, n, &tube, trail ? r->trail_gl : NULL, trail);
-    if (next)
-        start_prefetch(r, wf, next);
+    if (next) start_prefetch(r, wf, next);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -401,8 +386,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r->readback);
     GLenum e = glGetError();
-    if (e != GL_NO_ERROR)
-        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "OpenGL error 0x%x while drawing", e);
+    if (e != GL_NO_ERROR) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "OpenGL error 0x%x while drawing", e);
     /* GL rows are bottom-up; frames are top-down (PNG, video) */
     size_t row = (size_t)w * 4;
     for (int y = 0; y < h; y++) memcpy(rgba + (size_t)y * row, r->readback + (size_t)(h - 1 - y) * row, row);
@@ -413,7 +397,6 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
             mpp = 2.0 * r->cam.eye_gl[1] * tan(0.5 * r->cam.desc.fov_deg * GS_DEG) / h;
         gs_hud_draw(r->hud, rgba, s, mpp);
     }
-    if (r->desc.overlay)
-        r->desc.overlay(r->desc.overlay_user, rgba, w, h, s);
+    if (r->desc.overlay) r->desc.overlay(r->desc.overlay_user, rgba, w, h, s);
     return 0;
 }

@@ -8,25 +8,22 @@
 #include "obj_load.h"
 #include "scene_draw.h"
 
-static const char *const MODEL_FILES[GS_MODEL_COUNT] = {
-    "float_hull.obj", "float_deck.obj", "glider_frame.obj", "glider_foil.obj", "glider_rudder.obj"};
+static const char *const MODEL_FILES[GS_MODEL_COUNT] = {"float_hull.obj", "float_deck.obj", "glider_frame.obj",
+                                                        "glider_foil.obj", "glider_rudder.obj"};
 
 static int load_model(gs_gl_mesh *m, const char *file, gs_error *err)
 {
     const char *text = gs_render_asset(file, NULL);
-    if (!text)
-        return gs_error_set(err, GS_ERR_INTERNAL, file, 0, "", "model not embedded in this build");
+    if (!text) return gs_error_set(err, GS_ERR_INTERNAL, file, 0, "", "model not embedded in this build");
     gs_mesh_data d;
     char name[160];
     snprintf(name, sizeof name, "assets/models/%s", file);
-    if (gs_obj_parse(text, name, &d, err) != 0)
-        return -1;
+    if (gs_obj_parse(text, name, &d, err) != 0) return -1;
     glGenVertexArrays(1, &m->vao);
     glGenBuffers(1, &m->vbo);
     glBindVertexArray(m->vao);
     glBindBuffer(GL_ARRAY_BUFFER, m->vbo);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)d.count), d.vertices,
-                 GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)d.count), d.vertices, GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, (void *)0);
     glEnableVertexAttribArray(1);
@@ -67,8 +64,7 @@ static void make_tube_buffers(gs_scene_gl *g)
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof idx, idx, GL_STATIC_DRAW);
 }
 
-int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev, double sun_azim,
-                     gs_error *err)
+int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev, double sun_azim, gs_error *err)
 {
     memset(g, 0, sizeof *g);
     /* sun direction: compass bearing -> GL (x east, z south) */
@@ -82,30 +78,26 @@ int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev, do
         return -1;
     glGenVertexArrays(1, &g->vao_empty);
     for (int i = 0; i < GS_MODEL_COUNT; i++)
-        if (load_model(&g->models[i], MODEL_FILES[i], err) != 0)
-            return -1;
+        if (load_model(&g->models[i], MODEL_FILES[i], err) != 0) return -1;
     g->sea_nodes = sea->n * sea->n;
     g->sea_vertices = malloc(sizeof(float) * 6 * (size_t)g->sea_nodes);
-    if (!g->sea_vertices)
-        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+    if (!g->sea_vertices) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
     glGenVertexArrays(1, &g->sea_vao);
     glGenBuffers(1, &g->sea_vbo);
     glGenBuffers(1, &g->sea_ibo);
     glBindVertexArray(g->sea_vao);
     glBindBuffer(GL_ARRAY_BUFFER, g->sea_vbo);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)g->sea_nodes), NULL,
-                 GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)g->sea_nodes), NULL, GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, (void *)0);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, (void *)12);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->sea_ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(unsigned) * (size_t)sea->index_count),
-                 sea->indices, GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(unsigned) * (size_t)sea->index_count), sea->indices,
+                 GL_STATIC_DRAW);
     g->sea_index_count = sea->index_count;
     g->tube_vertices = malloc(sizeof(float) * 7 * (GS_TUBE_SEGMENTS + 1) * GS_TUBE_SIDES);
-    if (!g->tube_vertices)
-        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+    if (!g->tube_vertices) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
     make_tube_buffers(g);
     glGenVertexArrays(1, &g->trail_vao);
     glGenBuffers(1, &g->trail_vbo);
@@ -121,8 +113,7 @@ void gs_scene_gl_free(gs_scene_gl *g)
 {
     GLuint progs[4] = {g->prog_sky, g->prog_sea, g->prog_mesh, g->prog_line};
     for (int i = 0; i < 4; i++)
-        if (progs[i])
-            glDeleteProgram(progs[i]);
+        if (progs[i]) glDeleteProgram(progs[i]);
     for (int i = 0; i < GS_MODEL_COUNT; i++) {
         glDeleteBuffers(1, &g->models[i].vbo);
         glDeleteVertexArrays(1, &g->models[i].vao);
@@ -158,8 +149,7 @@ void gs_scene_gl_upload_sea(gs_scene_gl *g, const gs_sea_mesh *sea, const double
         }
     }
     glBindBuffer(GL_ARRAY_BUFFER, g->sea_vbo);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)g->sea_nodes), v,
-                 GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)g->sea_nodes), v, GL_STREAM_DRAW);
 }
 
 static void set_common(const gs_scene_gl *g, GLuint prog, const gs_camera *cam)
@@ -169,8 +159,7 @@ static void set_common(const gs_scene_gl *g, GLuint prog, const gs_camera *cam)
     glUniform1f(glGetUniformLocation(prog, "u_cam_height"), (float)cam->eye_gl[1]);
     glUniform1i(glGetUniformLocation(prog, "u_under"), cam->eye_gl[1] < 0.0 ? 1 : 0);
     GLint vp = glGetUniformLocation(prog, "u_view_proj");
-    if (vp >= 0)
-        glUniformMatrix4fv(vp, 1, GL_FALSE, (const float *)cam->view_proj);
+    if (vp >= 0) glUniformMatrix4fv(vp, 1, GL_FALSE, (const float *)cam->view_proj);
 }
 
 static void upload_tube(const gs_scene_gl *g, const gs_tube *t)
@@ -192,8 +181,7 @@ static void upload_tube(const gs_scene_gl *g, const gs_tube *t)
         /* parallel transport of the ring's reference direction: no twist */
         if (i == 0) {
             vec3 ref = {1, 0, 0};
-            if (fabsf(tan[0]) > 0.9f)
-                ref[0] = 0, ref[2] = 1;
+            if (fabsf(tan[0]) > 0.9f) ref[0] = 0, ref[2] = 1;
             glm_vec3_cross(tan, ref, normal);
         } else {
             float dp = glm_vec3_dot(normal, tan);
@@ -217,8 +205,8 @@ static void upload_tube(const gs_scene_gl *g, const gs_tube *t)
     glBufferData(GL_ARRAY_BUFFER, sizeof(float) * 7 * (S + 1) * K, v, GL_STREAM_DRAW);
 }
 
-void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *items, int nitems,
-                      const gs_tube *tube, const float *trail, int trail_points)
+void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *items, int nitems, const gs_tube *tube,
+                      const float *trail, int trail_points)
 {
     /* opaque bodies; the frame was cleared to the deep-water colour, which
      * is what shows through the sea where nothing lies beneath it */
@@ -267,8 +255,7 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
     set_common(g, g->prog_sky, cam);
     mat4 inv;
     glm_mat4_inv((vec4 *)cam->view_proj, inv);
-    glUniformMatrix4fv(glGetUniformLocation(g->prog_sky, "u_inv_view_proj"), 1, GL_FALSE,
-                       (const float *)inv);
+    glUniformMatrix4fv(glGetUniformLocation(g->prog_sky, "u_inv_view_proj"), 1, GL_FALSE, (const float *)inv);
     glBindVertexArray(g->vao_empty);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthMask(GL_TRUE);
@@ -282,8 +269,7 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
         glUniform3fv(glGetUniformLocation(g->prog_line, "u_color"), 1, col);
         glBindVertexArray(g->trail_vao);
         glBindBuffer(GL_ARRAY_BUFFER, g->trail_vbo);
-        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 3 * (size_t)trail_points), trail,
-                     GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 3 * (size_t)trail_points), trail, GL_STREAM_DRAW);
         glDrawArrays(GL_LINE_STRIP, 0, trail_points);
         glEnable(GL_DEPTH_TEST);
     }

@@ -31,7 +31,7 @@ typedef struct gs_scene_gl {
     gs_gl_mesh models[GS_MODEL_COUNT];
     GLuint sea_vao, sea_vbo, sea_ibo;
     int sea_index_count;
-    float *sea_vertices;        /* 6 floats per node, camera-relative */
+    float *sea_vertices; /* 6 floats per node, camera-relative */
     int sea_nodes;
     GLuint tube_vao, tube_vbo, tube_ibo;
     int tube_index_count;
@@ -51,21 +51,20 @@ typedef struct gs_draw_item {
 
 /* The cable: ring of points along its centre line (camera-relative). */
 #define GS_TUBE_SEGMENTS 64
-#define GS_TUBE_SIDES 10
+#define GS_TUBE_SIDES    10
 typedef struct gs_tube {
     float centre[GS_TUBE_SEGMENTS + 1][3];
     float radius_m;
     float color[3], color2[3];
-    float dash_m;               /* 0: solid */
+    float dash_m; /* 0: solid */
 } gs_tube;
 
-int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev_rad,
-                     double sun_azim_rad, gs_error *err);
+int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev_rad, double sun_azim_rad, gs_error *err);
 void gs_scene_gl_free(gs_scene_gl *g);
 
 /* Uploads the sea mesh relative to the camera eye. */
 void gs_scene_gl_upload_sea(gs_scene_gl *g, const gs_sea_mesh *sea, const double eye_gl[3]);
-void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *items, int nitems,
-                      const gs_tube *tube, const float *trail, int trail_points);
+void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *items, int nitems, const gs_tube *tube,
+                      const float *trail, int trail_points);
 
 #endif

@@ -12,8 +12,7 @@
  * left side increases with r). */
 static double growth_ratio(double d0, int m, double extent)
 {
-    if (d0 * m >= extent)
-        return 1.0;
+    if (d0 * m >= extent) return 1.0;
     double lo = 1.0, hi = 2.0;
     for (int it = 0; it < 200; it++) {
         double r = 0.5 * (lo + hi), s = 0.0, p = 1.0;
@@ -73,16 +72,11 @@ int gs_sea_mesh_make(gs_sea_mesh *m, const gs_sea_mesh_desc *desc)
 {
     memset(m, 0, sizeof *m);
     m->desc = *desc;
-    if (m->desc.nodes <= 0)
-        m->desc.nodes = 181;
-    if (m->desc.nodes % 2 == 0)
-        m->desc.nodes++;
-    if (m->desc.spacing_min_m <= 0)
-        m->desc.spacing_min_m = 0.25;
-    if (m->desc.extent_m <= 0)
-        m->desc.extent_m = 2500.0;
-    if (m->desc.threads <= 0)
-        m->desc.threads = 2;
+    if (m->desc.nodes <= 0) m->desc.nodes = 181;
+    if (m->desc.nodes % 2 == 0) m->desc.nodes++;
+    if (m->desc.spacing_min_m <= 0) m->desc.spacing_min_m = 0.25;
+    if (m->desc.extent_m <= 0) m->desc.extent_m = 2500.0;
+    if (m->desc.threads <= 0) m->desc.threads = 2;
     int n = m->n = m->desc.nodes;
     size_t nn = (size_t)n * (size_t)n;
     m->offset_m = malloc(sizeof(double) * (size_t)n);
@@ -122,10 +116,8 @@ double gs_sea_mesh_fade(double k_axis_rad_m, double spacing_m)
     /* q: phase advance per node along this axis (pi is Nyquist). Fully kept
      * up to 0.6 rad (> 10 nodes per wavelength), gone at 1.6 rad. */
     double q = fabs(k_axis_rad_m) * spacing_m;
-    if (q <= 0.6)
-        return 1.0;
-    if (q >= 1.6)
-        return 0.0;
+    if (q <= 0.6) return 1.0;
+    if (q >= 1.6) return 0.0;
     double s = (q - 0.6) / 1.0;
     return 1.0 - s * s * (3.0 - 2.0 * s);
 }
@@ -135,16 +127,14 @@ double gs_sea_mesh_node_east(const gs_sea_mesh *m, int col) { return m->centre_e
 
 static int ensure_scratch(gs_sea_mesh *m, int ncomp)
 {
-    if (m->ncomp == ncomp && m->col_re)
-        return 0;
+    if (m->ncomp == ncomp && m->col_re) return 0;
     size_t cn = (size_t)ncomp * (size_t)m->n;
     double **bufs[6] = {&m->col_re, &m->col_im, &m->row_re, &m->row_im, &m->amp_re, &m->amp_im};
     size_t sizes[6] = {cn, cn, cn, cn, (size_t)ncomp, (size_t)ncomp};
     for (int i = 0; i < 6; i++) {
         free(*bufs[i]);
         *bufs[i] = malloc(sizeof(double) * (sizes[i] ? sizes[i] : 1));
-        if (!*bufs[i])
-            return -1;
+        if (!*bufs[i]) return -1;
     }
     m->ncomp = ncomp;
     return 0;
@@ -152,8 +142,8 @@ static int ensure_scratch(gs_sea_mesh *m, int ncomp)
 
 /* Axis factors e^{-i k x} * fade for every node (stored node-major: the
  * inner loop over components is contiguous). */
-static void axis_factors(const gs_sea_mesh *m, const double *k, int ncomp, double centre,
-                         double *re, double *im, double *scratch)
+static void axis_factors(const gs_sea_mesh *m, const double *k, int ncomp, double centre, double *re, double *im,
+                         double *scratch)
 {
     for (int node = 0; node < m->n; node++) {
         double x = centre + m->offset_m[node];
@@ -184,8 +174,7 @@ static void *row_worker(void *arg)
     int nc = m->ncomp, n = m->n;
     const double *kx = job->wf->kx, *ky = job->wf->ky;
     double *br = malloc(sizeof(double) * 6 * (size_t)nc);
-    if (!br)
-        return (void *)1;
+    if (!br) return (void *)1;
     double *bi = br + nc, *bxr = bi + nc, *bxi = bxr + nc, *byr = bxi + nc, *byi = byr + nc;
     for (int row = job->row0; row < job->row1; row++) {
         const double *yr = m->row_re + (size_t)row * (size_t)nc, *yi = m->row_im + (size_t)row * (size_t)nc;
@@ -228,11 +217,9 @@ int gs_sea_mesh_update(gs_sea_mesh *m, const gs_wave_field *wf, double cn, doubl
         memset(m->deta_de, 0, nn * sizeof(double));
         return 0;
     }
-    if (ensure_scratch(m, nc) != 0)
-        return -1;
+    if (ensure_scratch(m, nc) != 0) return -1;
     double *scratch = malloc(sizeof(double) * 2 * (size_t)nc);
-    if (!scratch)
-        return -1;
+    if (!scratch) return -1;
     for (int i = 0; i < nc; i++) scratch[i] = wf->omega_rad_s[i] * t + wf->phase_rad[i];
     gs_sincos_batch(nc, scratch, m->amp_im, m->amp_re);
     for (int i = 0; i < nc; i++) {
@@ -245,12 +232,10 @@ int gs_sea_mesh_update(gs_sea_mesh *m, const gs_wave_field *wf, double cn, doubl
     free(scratch);
 
     int nt = m->desc.threads;
-    if (nt > m->n)
-        nt = m->n;
+    if (nt > m->n) nt = m->n;
     pthread_t tid[16];
     row_job jobs[16];
-    if (nt > 16)
-        nt = 16;
+    if (nt > 16) nt = 16;
     int failed = 0;
     for (int k = 0; k < nt; k++) {
         jobs[k] = (row_job){m, wf, m->n * k / nt, m->n * (k + 1) / nt};

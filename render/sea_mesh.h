@@ -22,18 +22,18 @@
 #include "../sim/wave_field.h"
 
 typedef struct gs_sea_mesh_desc {
-    int nodes;              /* per axis, odd; 0 -> 181 */
-    double spacing_min_m;   /* node spacing at the centre; 0 -> 0.25 */
-    double extent_m;        /* half width of the grid; 0 -> 2500 */
-    int threads;            /* 0 -> 2 */
+    int nodes;            /* per axis, odd; 0 -> 181 */
+    double spacing_min_m; /* node spacing at the centre; 0 -> 0.25 */
+    double extent_m;      /* half width of the grid; 0 -> 2500 */
+    int threads;          /* 0 -> 2 */
 } gs_sea_mesh_desc;
 
 typedef struct gs_sea_mesh {
     gs_sea_mesh_desc desc;
-    int n;                  /* nodes per axis */
-    double *offset_m;       /* n node offsets from the centre (same on both axes) */
-    double *spacing_m;      /* local spacing at each node */
-    unsigned *indices;      /* 6 (n-1)^2 triangle indices, fixed */
+    int n;             /* nodes per axis */
+    double *offset_m;  /* n node offsets from the centre (same on both axes) */
+    double *spacing_m; /* local spacing at each node */
+    unsigned *indices; /* 6 (n-1)^2 triangle indices, fixed */
     int index_count;
     /* per frame: world positions and surface of every node, row-major
      * (row = north index, column = east index) */
@@ -47,8 +47,8 @@ typedef struct gs_sea_mesh {
 int gs_sea_mesh_make(gs_sea_mesh *m, const gs_sea_mesh_desc *desc);
 void gs_sea_mesh_free(gs_sea_mesh *m);
 /* Evaluates the surface of wf at time t on the grid centred at (north, east). */
-int gs_sea_mesh_update(gs_sea_mesh *m, const gs_wave_field *wf, double centre_north_m,
-                       double centre_east_m, double t_s);
+int gs_sea_mesh_update(gs_sea_mesh *m, const gs_wave_field *wf, double centre_north_m, double centre_east_m,
+                       double t_s);
 /* World position of node (row, col). */
 double gs_sea_mesh_node_north(const gs_sea_mesh *m, int row);
 double gs_sea_mesh_node_east(const gs_sea_mesh *m, int col);

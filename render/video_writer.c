@@ -36,8 +36,7 @@ static int av_fail(gs_error *err, const char *path, const char *what, int code)
 
 static void destroy(gs_video_writer *w)
 {
-    if (w->oc && !(w->oc->oformat->flags & AVFMT_NOFILE) && w->oc->pb)
-        avio_closep(&w->oc->pb);
+    if (w->oc && !(w->oc->oformat->flags & AVFMT_NOFILE) && w->oc->pb) avio_closep(&w->oc->pb);
     avformat_free_context(w->oc);
     avcodec_free_context(&w->c);
     av_frame_free(&w->frame);
@@ -53,19 +52,16 @@ static const AVCodec *pick_encoder(const char *name, char *used, size_t n)
         codec = avcodec_find_encoder_by_name(name);
     } else {
         codec = avcodec_find_encoder_by_name("libx264");
-        if (!codec)
-            codec = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
+        if (!codec) codec = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
     }
-    if (codec)
-        snprintf(used, n, "%s", codec->name);
+    if (codec) snprintf(used, n, "%s", codec->name);
     return codec;
 }
 
 static int setup_codec(gs_video_writer *w, const gs_video_desc *d, const AVCodec *codec, gs_error *err)
 {
     AVCodecContext *c = w->c = avcodec_alloc_context3(codec);
-    if (!c)
-        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
+    if (!c) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
     c->width = d->width;
     c->height = d->height;
     c->time_base = (AVRational){1, d->fps};
@@ -90,11 +86,9 @@ static int setup_codec(gs_video_writer *w, const gs_video_desc *d, const AVCodec
         int q = crf / 6 < 2 ? 2 : crf / 6;
         c->global_quality = FF_QP2LAMBDA * q;
     }
-    if (w->oc->oformat->flags & AVFMT_GLOBALHEADER)
-        c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    if (w->oc->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     int rc = avcodec_open2(c, codec, NULL);
-    if (rc < 0)
-        return av_fail(err, w->path, "cannot open the video encoder", rc);
+    if (rc < 0) return av_fail(err, w->path, "cannot open the video encoder", rc);
     if ((rc = avcodec_parameters_from_context(w->st->codecpar, c)) < 0)
         return av_fail(err, w->path, "codec parameters", rc);
     w->st->time_base = c->time_base;
@@ -106,14 +100,13 @@ gs_video_writer *gs_video_writer_open(const gs_video_desc *d, gs_error *err)
 {
     if (d->width % 2 || d->height % 2 || d->width <= 0 || d->height <= 0 || d->fps <= 0) {
         gs_error_set(err, GS_ERR_INPUT, d->path, 0, "render.width",
-                     "video size %d x %d at %d fps: width and height must be even and fps > 0",
-                     d->width, d->height, d->fps);
+                     "video size %d x %d at %d fps: width and height must be even and fps > 0", d->width, d->height,
+                     d->fps);
         return NULL;
     }
     /* x264 prints its settings and statistics at the default level; keep
      * stderr for the progress bar and real errors */
-    if (av_log_get_level() > AV_LOG_ERROR)
-        av_log_set_level(AV_LOG_ERROR);
+    if (av_log_get_level() > AV_LOG_ERROR) av_log_set_level(AV_LOG_ERROR);
     gs_video_writer *w = calloc(1, sizeof *w);
     if (!w) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
@@ -140,8 +133,7 @@ gs_video_writer *gs_video_writer_open(const gs_video_desc *d, gs_error *err)
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
         goto fail;
     }
-    if (setup_codec(w, d, codec, err) != 0)
-        goto fail;
+    if (setup_codec(w, d, codec, err) != 0) goto fail;
     w->frame->format = AV_PIX_FMT_YUV420P;
     w->frame->width = d->width;
     w->frame->height = d->height;
@@ -151,8 +143,8 @@ gs_video_writer *gs_video_writer_open(const gs_video_desc *d, gs_error *err)
         av_fail(err, w->path, "frame buffer", rc);
         goto fail;
     }
-    w->sws = sws_getContext(d->width, d->height, AV_PIX_FMT_RGBA, d->width, d->height,
-                            AV_PIX_FMT_YUV420P, SWS_BICUBIC, NULL, NULL, NULL);
+    w->sws = sws_getContext(d->width, d->height, AV_PIX_FMT_RGBA, d->width, d->height, AV_PIX_FMT_YUV420P, SWS_BICUBIC,
+                            NULL, NULL, NULL);
     if (!w->sws) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "swscale context");
         goto fail;
@@ -187,27 +179,22 @@ fail:
 static int encode(gs_video_writer *w, AVFrame *f, gs_error *err)
 {
     int rc = avcodec_send_frame(w->c, f);
-    if (rc < 0)
-        return av_fail(err, w->path, "encoding failed", rc);
+    if (rc < 0) return av_fail(err, w->path, "encoding failed", rc);
     for (;;) {
         rc = avcodec_receive_packet(w->c, w->pkt);
-        if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF)
-            return 0;
-        if (rc < 0)
-            return av_fail(err, w->path, "encoding failed", rc);
+        if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return 0;
+        if (rc < 0) return av_fail(err, w->path, "encoding failed", rc);
         av_packet_rescale_ts(w->pkt, w->c->time_base, w->st->time_base);
         w->pkt->stream_index = w->st->index;
         rc = av_interleaved_write_frame(w->oc, w->pkt);
-        if (rc < 0)
-            return av_fail(err, w->path, "cannot write video", rc);
+        if (rc < 0) return av_fail(err, w->path, "cannot write video", rc);
     }
 }
 
 int gs_video_writer_write(gs_video_writer *w, const uint8_t *rgba, gs_error *err)
 {
     int rc = av_frame_make_writable(w->frame);
-    if (rc < 0)
-        return av_fail(err, w->path, "frame buffer", rc);
+    if (rc < 0) return av_fail(err, w->path, "frame buffer", rc);
     const uint8_t *src[1] = {rgba};
     int stride[1] = {w->width * 4};
     sws_scale(w->sws, src, stride, 0, w->height, w->frame->data, w->frame->linesize);
@@ -217,16 +204,14 @@ int gs_video_writer_write(gs_video_writer *w, const uint8_t *rgba, gs_error *err
 
 int gs_video_writer_close(gs_video_writer *w, int abort, gs_error *err)
 {
-    if (!w)
-        return 0;
+    if (!w) return 0;
     int rc = 0;
     if (!abort) {
         rc = encode(w, NULL, err);
         if (rc == 0 && av_write_trailer(w->oc) < 0)
             rc = gs_error_set(err, GS_ERR_IO, w->path, 0, "", "cannot finish the MP4 file");
     }
-    if (w->oc->pb)
-        avio_closep(&w->oc->pb);
+    if (w->oc->pb) avio_closep(&w->oc->pb);
     if (abort || rc != 0)
         remove(w->tmp);
     else if (rename(w->tmp, w->path) != 0)

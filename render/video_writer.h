@@ -11,13 +11,13 @@
 #include "../sim/error.h"
 
 typedef struct gs_video_desc {
-    const char *path;           /* final file name (.mp4) */
-    int width, height;          /* even */
-    int fps;                    /* frames per second, > 0 */
-    const char *codec;          /* "" / NULL -> libx264, falling back to mpeg4 */
-    int crf;                    /* 0 -> 20 (x264); mpeg4 uses a matching qscale */
-    const char *preset;         /* NULL -> veryfast */
-    int threads;                /* encoder threads; 0 -> libavcodec's choice */
+    const char *path;   /* final file name (.mp4) */
+    int width, height;  /* even */
+    int fps;            /* frames per second, > 0 */
+    const char *codec;  /* "" / NULL -> libx264, falling back to mpeg4 */
+    int crf;            /* 0 -> 20 (x264); mpeg4 uses a matching qscale */
+    const char *preset; /* NULL -> veryfast */
+    int threads;        /* encoder threads; 0 -> libavcodec's choice */
 } gs_video_desc;
 
 typedef struct gs_video_writer gs_video_writer;

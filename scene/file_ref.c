@@ -23,7 +23,7 @@ void gs_file_ref_set(gs_file_ref *ref, const gs_ynode *n, const char *key, const
 /* Drops "." and "dir/.." components of an absolute path, in place. */
 static void collapse_dots(char *p)
 {
-    char *out = p;  /* p[0] == '/' */
+    char *out = p; /* p[0] == '/' */
     const char *in = p;
     while (*in) {
         while (*in == '/') in++;
@@ -52,16 +52,21 @@ static void absolute_path(const char *path, char *out, size_t size)
     char dir[PATH_MAX], real[PATH_MAX];
     const char *slash = strrchr(path, '/');
     const char *base = slash ? slash + 1 : path;
-    if (slash == path) snprintf(dir, sizeof dir, "/");
-    else if (slash) snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
-    else snprintf(dir, sizeof dir, ".");
+    if (slash == path)
+        snprintf(dir, sizeof dir, "/");
+    else if (slash)
+        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+    else
+        snprintf(dir, sizeof dir, ".");
     if (realpath(dir, real)) {
         snprintf(out, size, "%s%s%s", real, strcmp(real, "/") ? "/" : "", base);
         return;
     }
     char cwd[PATH_MAX];
-    if (path[0] == '/') snprintf(out, size, "%s", path);
-    else if (getcwd(cwd, sizeof cwd)) snprintf(out, size, "%s/%s", cwd, path);
+    if (path[0] == '/')
+        snprintf(out, size, "%s", path);
+    else if (getcwd(cwd, sizeof cwd))
+        snprintf(out, size, "%s/%s", cwd, path);
     else {
         snprintf(out, size, "%s", path);
         return;
@@ -86,8 +91,7 @@ int gs_file_ref_check_readable(const gs_file_ref *ref, const char *what, gs_erro
     char abs[2 * PATH_MAX], resolved[2 * PATH_MAX + 32] = "";
     absolute_path(ref->path, abs, sizeof abs);
     if (strcmp(abs, ref->given)) snprintf(resolved, sizeof resolved, " (resolved to %s)", abs);
-    if (!ref->origin[0])
-        return gs_error_set(err, GS_ERR_INPUT, ref->path, 0, NULL, "cannot open %s: %s", what, reason);
+    if (!ref->origin[0]) return gs_error_set(err, GS_ERR_INPUT, ref->path, 0, NULL, "cannot open %s: %s", what, reason);
     return gs_error_set(err, GS_ERR_INPUT, ref->origin, ref->line, ref->key, "cannot open %s '%s'%s: %s", what,
                         ref->given, resolved, reason);
 }
@@ -97,8 +101,10 @@ void gs_file_ref_annotate(const gs_file_ref *ref, gs_error *err)
     if (!err || !ref->origin[0]) return;
     if (!err->file[0]) snprintf(err->file, sizeof err->file, "%s", ref->path);
     char where[600];
-    if (ref->line > 0) snprintf(where, sizeof where, "%s:%d", ref->origin, ref->line);
-    else snprintf(where, sizeof where, "%s", ref->origin);
+    if (ref->line > 0)
+        snprintf(where, sizeof where, "%s:%d", ref->origin, ref->line);
+    else
+        snprintf(where, sizeof where, "%s", ref->origin);
     char note[1400];
     snprintf(note, sizeof note, "'%s' named by %s at %s", ref->given, ref->key, where);
     size_t len = strlen(err->message);

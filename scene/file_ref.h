@@ -10,11 +10,11 @@
 #include "ytree.h"
 
 typedef struct gs_file_ref {
-    char origin[512];   /* the file that names it, or "--set"; "" = not named (a default) */
-    int line;           /* of the value; 0 for --set */
-    char key[128];      /* full key path as the user writes it: "sea.rao_file" */
-    char given[512];    /* the value as written */
-    char path[512];     /* resolved relative to origin (what is opened) */
+    char origin[512]; /* the file that names it, or "--set"; "" = not named (a default) */
+    int line;         /* of the value; 0 for --set */
+    char key[128];    /* full key path as the user writes it: "sea.rao_file" */
+    char given[512];  /* the value as written */
+    char path[512];   /* resolved relative to origin (what is opened) */
 } gs_file_ref;
 
 /* Fills ref from the value node n of key; path is the resolved path. */

@@ -11,10 +11,10 @@
 
 typedef struct gs_json {
     FILE *f;
-    int indent;                      /* spaces before depth 0 lines */
+    int indent; /* spaces before depth 0 lines */
     int depth;
-    int count[GS_JSON_MAX_DEPTH];    /* values written in each open container */
-    int inline_from;                 /* containers at this depth and deeper stay on one line */
+    int count[GS_JSON_MAX_DEPTH]; /* values written in each open container */
+    int inline_from;              /* containers at this depth and deeper stay on one line */
     int after_key;
 } gs_json;
 

@@ -56,13 +56,16 @@ static const char *kind_name(const gs_ynode *n, char *buf, size_t size)
     if (n->kind == GS_YNODE_MAP) return "a mapping (a section of key: value pairs)";
     if (n->kind == GS_YNODE_SEQ) return "a sequence (a list)";
     if (gs_ynode_is_null(n)) return "nothing (empty value)";
-    const char *what = n->quoted ? "the quoted string"
+    const char *what = n->quoted                   ? "the quoted string"
                        : scalar_is_number(n->text) ? "the number"
                        : scalar_is_bool(n->text)   ? "the boolean"
                                                    : "the string";
-    if (strlen(n->text) > 40) snprintf(buf, size, "%s '%.37s...'", what, n->text);
-    else if (n->quoted || !strcmp(what, "the string")) snprintf(buf, size, "%s '%s'", what, n->text);
-    else snprintf(buf, size, "%s %s", what, n->text);
+    if (strlen(n->text) > 40)
+        snprintf(buf, size, "%s '%.37s...'", what, n->text);
+    else if (n->quoted || !strcmp(what, "the string"))
+        snprintf(buf, size, "%s '%s'", what, n->text);
+    else
+        snprintf(buf, size, "%s %s", what, n->text);
     return buf;
 }
 
@@ -75,15 +78,13 @@ int gs_key_number(const gs_ynode *n, const char *key, double *out, gs_error *err
     if (n->kind != GS_YNODE_SCALAR || n->quoted || gs_ynode_is_null(n))
         return gs_key_error(err, n, key, "expected a number, got %s", kind_name(n, kb, sizeof kb));
     const char *t = n->text;
-    if (is_yaml_nonfinite(t))
-        return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
+    if (is_yaml_nonfinite(t)) return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
     char *end;
     errno = 0;
     double v = strtod(t, &end);
     if (end == t || *end || (t[0] == ' ' || t[0] == '\t'))
         return gs_key_error(err, n, key, "expected a number, got %s", kind_name(n, kb, sizeof kb));
-    if (!isfinite(v) || errno == ERANGE)
-        return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
+    if (!isfinite(v) || errno == ERANGE) return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
     *out = v;
     return 0;
 }
@@ -162,16 +163,14 @@ static int find_choice(const gs_ynode *n, const char *key, const char *const *ch
     return -1;
 }
 
-int gs_key_range(const gs_ynode *n, const char *key, double v, double min, double max,
-                 unsigned flags, gs_error *err)
+int gs_key_range(const gs_ynode *n, const char *key, double v, double min, double max, unsigned flags, gs_error *err)
 {
     if (min == 0 && max == 0) return 0;
     int lo_bad = (flags & GS_KEY_MIN_OPEN) ? v <= min : v < min;
     int hi_bad = (flags & GS_KEY_MAX_OPEN) ? v >= max : v > max;
     if (lo_bad || hi_bad)
-        return gs_key_error(err, n, key, "must be in %c%g, %g%c, got %.10g",
-                            (flags & GS_KEY_MIN_OPEN) ? '(' : '[', min, max,
-                            (flags & GS_KEY_MAX_OPEN) ? ')' : ']', v);
+        return gs_key_error(err, n, key, "must be in %c%g, %g%c, got %.10g", (flags & GS_KEY_MIN_OPEN) ? '(' : '[', min,
+                            max, (flags & GS_KEY_MAX_OPEN) ? ')' : ']', v);
     return 0;
 }
 
@@ -189,7 +188,8 @@ static int parse_schedule(const gs_ynode *n, const char *key, gs_control_desc *c
 {
     char kb[80];
     if (n->kind != GS_YNODE_SEQ)
-        return gs_key_error(err, n, key, "expected a list of [t_s, rudder_deg] pairs, got %s", kind_name(n, kb, sizeof kb));
+        return gs_key_error(err, n, key, "expected a list of [t_s, rudder_deg] pairs, got %s",
+                            kind_name(n, kb, sizeof kb));
     if (n->n < 1) return gs_key_error(err, n, key, "the schedule is empty");
     if (n->n > GS_SCHEDULE_MAX)
         return gs_key_error(err, n, key, "at most %d schedule entries, got %d", GS_SCHEDULE_MAX, n->n);
@@ -198,13 +198,12 @@ static int parse_schedule(const gs_ynode *n, const char *key, gs_control_desc *c
         char ekey[160];
         snprintf(ekey, sizeof ekey, "%.120s[%d]", key, i);
         if (e->kind == GS_YNODE_SEQ && e->n != 2)
-            return gs_key_error(err, e, ekey, "expected a pair [t_s, rudder_deg], got a sequence of %d item%s",
-                                e->n, e->n == 1 ? "" : "s");
+            return gs_key_error(err, e, ekey, "expected a pair [t_s, rudder_deg], got a sequence of %d item%s", e->n,
+                                e->n == 1 ? "" : "s");
         if (e->kind != GS_YNODE_SEQ)
             return gs_key_error(err, e, ekey, "expected a pair [t_s, rudder_deg], got %s", kind_name(e, kb, sizeof kb));
         double t = 0, deg = 0;
-        if (gs_key_number(e->items[0], ekey, &t, err) || gs_key_number(e->items[1], ekey, &deg, err))
-            return -1;
+        if (gs_key_number(e->items[0], ekey, &t, err) || gs_key_number(e->items[1], ekey, &deg, err)) return -1;
         if (t < 0) return gs_key_error(err, e, ekey, "time must be >= 0, got %.10g", t);
         if (i > 0 && t <= c->schedule[i - 1].t_s)
             return gs_key_error(err, e, ekey, "times must increase (%g after %g)", t, c->schedule[i - 1].t_s);
@@ -220,61 +219,63 @@ static int apply_value(const gs_key_spec *s, const gs_ynode *n, const char *key,
 {
     char *dst = (char *)base + s->offset;
     switch (s->type) {
-    case GS_KEY_NUMBER: {
-        double v = 0;
-        if (gs_key_number(n, key, &v, err) || gs_key_range(n, key, v, s->min, s->max, s->flags, err))
-            return -1;
-        *(double *)dst = v * (s->scale != 0 ? s->scale : 1.0);
-        return 0;
-    }
-    case GS_KEY_INT: {
-        long long v = 0;
-        if (parse_int64(n, key, &v, err)) return -1;
-        if (gs_key_range(n, key, (double)v, s->min, s->max, s->flags, err)) return -1;
-        if ((s->flags & GS_KEY_EVEN) && v % 2)
-            return gs_key_error(err, n, key, "must be even (video encoders need it), got %lld", v);
-        *(int *)dst = (int)v;
-        return 0;
-    }
-    case GS_KEY_UINT64:
-        return parse_uint64(n, key, (uint64_t *)(void *)dst, err);
-    case GS_KEY_BOOL:
-    case GS_KEY_BOOL_OFF:
-    case GS_KEY_BOOL_TRI: {
-        int v = 0;
-        if (parse_bool(n, key, &v, err)) return -1;
-        *(int *)dst = s->type == GS_KEY_BOOL ? v : s->type == GS_KEY_BOOL_OFF ? !v : (v ? 1 : -1);
-        return 0;
-    }
-    case GS_KEY_ENUM: {
-        int i = find_choice(n, key, s->choices, err);
-        if (i < 0) return -1;
-        *(int *)dst = i;
-        return 0;
-    }
-    case GS_KEY_CHOICE:
-    case GS_KEY_STRING:
-    case GS_KEY_PATH: {
-        const char *str = "";
-        if (s->type == GS_KEY_CHOICE) {
+        case GS_KEY_NUMBER: {
+            double v = 0;
+            if (gs_key_number(n, key, &v, err) || gs_key_range(n, key, v, s->min, s->max, s->flags, err)) return -1;
+            *(double *)dst = v * (s->scale != 0 ? s->scale : 1.0);
+            return 0;
+        }
+        case GS_KEY_INT: {
+            long long v = 0;
+            if (parse_int64(n, key, &v, err)) return -1;
+            if (gs_key_range(n, key, (double)v, s->min, s->max, s->flags, err)) return -1;
+            if ((s->flags & GS_KEY_EVEN) && v % 2)
+                return gs_key_error(err, n, key, "must be even (video encoders need it), got %lld", v);
+            *(int *)dst = (int)v;
+            return 0;
+        }
+        case GS_KEY_UINT64:
+            return parse_uint64(n, key, (uint64_t *)(void *)dst, err);
+        case GS_KEY_BOOL:
+        case GS_KEY_BOOL_OFF:
+        case GS_KEY_BOOL_TRI: {
+            int v = 0;
+            if (parse_bool(n, key, &v, err)) return -1;
+            *(int *)dst = s->type == GS_KEY_BOOL ? v : s->type == GS_KEY_BOOL_OFF ? !v : (v ? 1 : -1);
+            return 0;
+        }
+        case GS_KEY_ENUM: {
             int i = find_choice(n, key, s->choices, err);
             if (i < 0) return -1;
-            str = s->choices[i];
-        } else if (parse_string(n, key, &str, err)) {
-            return -1;
+            *(int *)dst = i;
+            return 0;
         }
-        char buf[1024];
-        if (s->type == GS_KEY_PATH) gs_path_relative_to(n->origin, str, buf, sizeof buf);
-        else snprintf(buf, sizeof buf, "%s", str);
-        if (strlen(buf) >= s->size) return gs_key_error(err, n, key, "too long (at most %zu characters)", s->size - 1);
-        memcpy(dst, buf, strlen(buf) + 1);
-        return 0;
-    }
-    case GS_KEY_SCHEDULE:
-        return parse_schedule(n, key, (gs_control_desc *)(void *)dst, err);
-    case GS_KEY_SECTION:
-    case GS_KEY_SKIP:
-        return 0;
+        case GS_KEY_CHOICE:
+        case GS_KEY_STRING:
+        case GS_KEY_PATH: {
+            const char *str = "";
+            if (s->type == GS_KEY_CHOICE) {
+                int i = find_choice(n, key, s->choices, err);
+                if (i < 0) return -1;
+                str = s->choices[i];
+            } else if (parse_string(n, key, &str, err)) {
+                return -1;
+            }
+            char buf[1024];
+            if (s->type == GS_KEY_PATH)
+                gs_path_relative_to(n->origin, str, buf, sizeof buf);
+            else
+                snprintf(buf, sizeof buf, "%s", str);
+            if (strlen(buf) >= s->size)
+                return gs_key_error(err, n, key, "too long (at most %zu characters)", s->size - 1);
+            memcpy(dst, buf, strlen(buf) + 1);
+            return 0;
+        }
+        case GS_KEY_SCHEDULE:
+            return parse_schedule(n, key, (gs_control_desc *)(void *)dst, err);
+        case GS_KEY_SECTION:
+        case GS_KEY_SKIP:
+            return 0;
     }
     return 0;
 }
@@ -348,13 +349,13 @@ static int apply_map(const gs_keys_desc *d, const gs_ynode *map, const char *par
             const gs_key_spec *near = closest(d, rel, parent);
             char hint[200] = "";
             if (near) snprintf(hint, sizeof hint, " (did you mean %s%s?)", d->prefix ? d->prefix : "", near->name);
-            return gs_error_set(err, GS_ERR_INPUT, map->items[i]->origin, map->key_lines[i], full,
-                                "unknown key%s", hint);
+            return gs_error_set(err, GS_ERR_INPUT, map->items[i]->origin, map->key_lines[i], full, "unknown key%s",
+                                hint);
         }
         const gs_ynode *v = map->items[i];
         if (s->type == GS_KEY_SECTION) {
             if (v->kind != GS_YNODE_MAP) {
-                if (gs_ynode_is_null(v)) continue;  /* "render:" with nothing below */
+                if (gs_ynode_is_null(v)) continue; /* "render:" with nothing below */
                 return gs_key_error(err, v, full, "expected a section of keys, got %s", kind_name(v, kb, sizeof kb));
             }
             char sub[260];
@@ -374,7 +375,8 @@ int gs_keys_apply(const gs_keys_desc *d, const gs_ynode *map, gs_error *err)
         if (gs_ynode_is_null(map)) return 0;
         char key[128] = "";
         if (d->prefix) snprintf(key, sizeof key, "%.*s", (int)strcspn(d->prefix, "."), d->prefix);
-        return gs_key_error(err, map, key[0] ? key : NULL, "expected a section of keys, got %s", kind_name(map, kb, sizeof kb));
+        return gs_key_error(err, map, key[0] ? key : NULL, "expected a section of keys, got %s",
+                            kind_name(map, kb, sizeof kb));
     }
     return apply_map(d, map, "", err);
 }
@@ -383,42 +385,56 @@ static void write_value(const gs_key_spec *s, const void *base, gs_json *j)
 {
     const char *src = (const char *)base + s->offset;
     switch (s->type) {
-    case GS_KEY_NUMBER:
-        gs_json_number(j, *(const double *)(const void *)src / (s->scale != 0 ? s->scale : 1.0));
-        break;
-    case GS_KEY_INT: gs_json_int(j, *(const int *)(const void *)src); break;
-    case GS_KEY_UINT64: gs_json_uint64(j, *(const uint64_t *)(const void *)src); break;
-    case GS_KEY_BOOL: gs_json_bool(j, *(const int *)(const void *)src != 0); break;
-    case GS_KEY_BOOL_OFF: gs_json_bool(j, *(const int *)(const void *)src == 0); break;
-    case GS_KEY_BOOL_TRI: gs_json_bool(j, *(const int *)(const void *)src != -1); break;
-    case GS_KEY_ENUM: {
-        int i = *(const int *)(const void *)src, n = 0;
-        while (s->choices[n]) n++;
-        if (i >= 0 && i < n) gs_json_string(j, s->choices[i]);
-        else gs_json_null(j);
-        break;
-    }
-    case GS_KEY_CHOICE:
-    case GS_KEY_STRING:
-    case GS_KEY_PATH:
-        if (src[0]) gs_json_string(j, src);
-        else gs_json_null(j);
-        break;
-    case GS_KEY_SCHEDULE: {
-        const gs_control_desc *c = (const gs_control_desc *)(const void *)src;
-        gs_json_array_begin_inline(j);
-        for (int i = 0; i < c->schedule_len; i++) {
-            gs_json_array_begin_inline(j);
-            gs_json_number(j, c->schedule[i].t_s);
-            gs_json_number(j, c->schedule[i].rudder_rad / GS_DEG);
-            gs_json_array_end(j);
+        case GS_KEY_NUMBER:
+            gs_json_number(j, *(const double *)(const void *)src / (s->scale != 0 ? s->scale : 1.0));
+            break;
+        case GS_KEY_INT:
+            gs_json_int(j, *(const int *)(const void *)src);
+            break;
+        case GS_KEY_UINT64:
+            gs_json_uint64(j, *(const uint64_t *)(const void *)src);
+            break;
+        case GS_KEY_BOOL:
+            gs_json_bool(j, *(const int *)(const void *)src != 0);
+            break;
+        case GS_KEY_BOOL_OFF:
+            gs_json_bool(j, *(const int *)(const void *)src == 0);
+            break;
+        case GS_KEY_BOOL_TRI:
+            gs_json_bool(j, *(const int *)(const void *)src != -1);
+            break;
+        case GS_KEY_ENUM: {
+            int i = *(const int *)(const void *)src, n = 0;
+            while (s->choices[n]) n++;
+            if (i >= 0 && i < n)
+                gs_json_string(j, s->choices[i]);
+            else
+                gs_json_null(j);
+            break;
         }
-        gs_json_array_end(j);
-        break;
-    }
-    case GS_KEY_SECTION:
-    case GS_KEY_SKIP:
-        break;
+        case GS_KEY_CHOICE:
+        case GS_KEY_STRING:
+        case GS_KEY_PATH:
+            if (src[0])
+                gs_json_string(j, src);
+            else
+                gs_json_null(j);
+            break;
+        case GS_KEY_SCHEDULE: {
+            const gs_control_desc *c = (const gs_control_desc *)(const void *)src;
+            gs_json_array_begin_inline(j);
+            for (int i = 0; i < c->schedule_len; i++) {
+                gs_json_array_begin_inline(j);
+                gs_json_number(j, c->schedule[i].t_s);
+                gs_json_number(j, c->schedule[i].rudder_rad / GS_DEG);
+                gs_json_array_end(j);
+            }
+            gs_json_array_end(j);
+            break;
+        }
+        case GS_KEY_SECTION:
+        case GS_KEY_SKIP:
+            break;
     }
 }
 

@@ -29,26 +29,26 @@ typedef enum gs_key_type {
     GS_KEY_SKIP         /* known, read by someone else */
 } gs_key_type;
 
-#define GS_KEY_MIN_OPEN 1u   /* the minimum itself is out of range */
+#define GS_KEY_MIN_OPEN 1u /* the minimum itself is out of range */
 #define GS_KEY_MAX_OPEN 2u
-#define GS_KEY_EVEN 4u
-#define GS_KEY_NO_JSON 8u   /* not echoed by gs_keys_write_members */
+#define GS_KEY_EVEN     4u
+#define GS_KEY_NO_JSON  8u /* not echoed by gs_keys_write_members */
 
 typedef struct gs_key_spec {
-    const char *name;          /* relative to the table's root: "sea.hs_m" */
+    const char *name; /* relative to the table's root: "sea.hs_m" */
     gs_key_type type;
-    size_t offset;             /* into the base struct */
-    size_t size;               /* char buffers */
-    double scale;              /* file unit -> SI; 0 means 1 */
-    double min, max;           /* in file units; min == max == 0: no range */
+    size_t offset;   /* into the base struct */
+    size_t size;     /* char buffers */
+    double scale;    /* file unit -> SI; 0 means 1 */
+    double min, max; /* in file units; min == max == 0: no range */
     unsigned flags;
-    const char *const *choices;/* NULL-terminated, for ENUM and CHOICE */
+    const char *const *choices; /* NULL-terminated, for ENUM and CHOICE */
 } gs_key_spec;
 
 typedef struct gs_keys_desc {
     const gs_key_spec *specs;
     int nspecs;
-    const char *prefix;        /* prepended to names in messages: "vehicle." */
+    const char *prefix; /* prepended to names in messages: "vehicle." */
     void *base;
 } gs_keys_desc;
 
@@ -66,11 +66,9 @@ int gs_keys_write_member(const gs_keys_desc *d, gs_json *j, const char *name);
 
 /* Single-value readers; key is the full name for messages. */
 int gs_key_number(const gs_ynode *n, const char *key, double *out, gs_error *err);
-int gs_key_range(const gs_ynode *n, const char *key, double v, double min, double max,
-                 unsigned flags, gs_error *err);
+int gs_key_range(const gs_ynode *n, const char *key, double v, double min, double max, unsigned flags, gs_error *err);
 /* An input error at node n (its file and line). */
-int gs_key_error(gs_error *err, const gs_ynode *n, const char *key, const char *fmt, ...)
-    GS_PRINTF(4, 5);
+int gs_key_error(gs_error *err, const gs_ynode *n, const char *key, const char *fmt, ...) GS_PRINTF(4, 5);
 
 /* "dir/of/base_file/" + rel unless rel is absolute or base is "--set". */
 void gs_path_relative_to(const char *base_file, const char *rel, char *out, size_t size);

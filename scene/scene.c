@@ -18,16 +18,40 @@
 #include "vehicle_file.h"
 #include "ytree.h"
 
-#define SOFF(field) offsetof(gs_scene, field)
+#define SOFF(field)  offsetof(gs_scene, field)
 #define SSIZE(field) sizeof(((gs_scene *)0)->field)
-#define SECTION(name) {name, GS_KEY_SECTION, 0, 0, 0, 0, 0, 0, NULL}
-#define NUM(name, field, lo, hi, fl) {name, GS_KEY_NUMBER, SOFF(field), 0, 0, lo, hi, fl, NULL}
-#define DEG(name, field, lo, hi, fl) {name, GS_KEY_NUMBER, SOFF(field), 0, GS_DEG, lo, hi, fl, NULL}
-#define INT(name, field, lo, hi, fl) {name, GS_KEY_INT, SOFF(field), 0, 0, lo, hi, fl, NULL}
-#define STR(name, field) {name, GS_KEY_STRING, SOFF(field), SSIZE(field), 0, 0, 0, 0, NULL}
-#define CHOICE(name, field, list) {name, GS_KEY_CHOICE, SOFF(field), SSIZE(field), 0, 0, 0, 0, list}
-#define PATH(name, field) {name, GS_KEY_PATH, SOFF(field), SSIZE(field), 0, 0, 0, 0, NULL}
-#define ENUM(name, field, list) {name, GS_KEY_ENUM, SOFF(field), 0, 0, 0, 0, 0, list}
+#define SECTION(name)                                                                                                  \
+    {                                                                                                                  \
+        name, GS_KEY_SECTION, 0, 0, 0, 0, 0, 0, NULL                                                                   \
+    }
+#define NUM(name, field, lo, hi, fl)                                                                                   \
+    {                                                                                                                  \
+        name, GS_KEY_NUMBER, SOFF(field), 0, 0, lo, hi, fl, NULL                                                       \
+    }
+#define DEG(name, field, lo, hi, fl)                                                                                   \
+    {                                                                                                                  \
+        name, GS_KEY_NUMBER, SOFF(field), 0, GS_DEG, lo, hi, fl, NULL                                                  \
+    }
+#define INT(name, field, lo, hi, fl)                                                                                   \
+    {                                                                                                                  \
+        name, GS_KEY_INT, SOFF(field), 0, 0, lo, hi, fl, NULL                                                          \
+    }
+#define STR(name, field)                                                                                               \
+    {                                                                                                                  \
+        name, GS_KEY_STRING, SOFF(field), SSIZE(field), 0, 0, 0, 0, NULL                                               \
+    }
+#define CHOICE(name, field, list)                                                                                      \
+    {                                                                                                                  \
+        name, GS_KEY_CHOICE, SOFF(field), SSIZE(field), 0, 0, 0, 0, list                                               \
+    }
+#define PATH(name, field)                                                                                              \
+    {                                                                                                                  \
+        name, GS_KEY_PATH, SOFF(field), SSIZE(field), 0, 0, 0, 0, NULL                                                 \
+    }
+#define ENUM(name, field, list)                                                                                        \
+    {                                                                                                                  \
+        name, GS_KEY_ENUM, SOFF(field), 0, 0, 0, 0, 0, list                                                            \
+    }
 #define OPEN_LO GS_KEY_MIN_OPEN
 
 /* Same order as gs_drift_mode. */
@@ -49,7 +73,7 @@ static const gs_key_spec SCENE_KEYS[] = {
     DEG("sim.initial_heading_deg", sim.initial_heading_rad, -360, 360, 0),
 
     SECTION("sea"),
-    {"sea.spectrum", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},  /* checked in check_rules: jonswap */
+    {"sea.spectrum", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL}, /* checked in check_rules: jonswap */
     NUM("sea.hs_m", sim.sea.hs_m, 0, 20, 0),
     NUM("sea.peak_frequency_rad_s", sim.sea.peak_frequency_rad_s, 0, 20, OPEN_LO),
     NUM("sea.peak_period_s", sim.sea.peak_period_s, 0, 100, OPEN_LO),
@@ -73,13 +97,14 @@ static const gs_key_spec SCENE_KEYS[] = {
 
     SECTION("vehicle"),
     PATH("vehicle.file", vehicle_file),
-    {"vehicle.float", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},     /* vehicle_file.c */
+    {"vehicle.float", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL}, /* vehicle_file.c */
     {"vehicle.glider", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},
     {"vehicle.umbilical", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},
 
     SECTION("control"),
     /* A constant rudder is a one-entry schedule; see check_rules. */
-    {"control.rudder_deg", GS_KEY_NUMBER, SOFF(sim.control.schedule[0].rudder_rad), 0, GS_DEG, -90, 90, GS_KEY_NO_JSON, NULL},
+    {"control.rudder_deg", GS_KEY_NUMBER, SOFF(sim.control.schedule[0].rudder_rad), 0, GS_DEG, -90, 90, GS_KEY_NO_JSON,
+     NULL},
     {"control.schedule", GS_KEY_SCHEDULE, SOFF(sim.control), 0, 0, 0, 0, 0, NULL},
     DEG("control.heading_target_deg", sim.control.heading_target_rad, -360, 360, 0),
     NUM("control.kp", sim.control.kp, 0, 1000, 0),
@@ -119,8 +144,7 @@ gs_keys_desc gs_scene_keys(gs_scene *sc)
 }
 
 /* An error about path: at its node if the tree has it, else at the scene. */
-static int error_at(const gs_ynode *root, const char *path, const char *scene_path, gs_error *err,
-                    const char *msg)
+static int error_at(const gs_ynode *root, const char *path, const char *scene_path, gs_error *err, const char *msg)
 {
     const gs_ynode *n = gs_ytree_find(root, path);
     if (n) return gs_key_error(err, n, path, "%s", msg);
@@ -133,8 +157,7 @@ static int apply_sets(gs_ynode *root, const char *const *sets, int nsets, gs_err
     for (int i = 0; i < nsets; i++) {
         const char *eq = strchr(sets[i], '=');
         if (!eq || eq == sets[i])
-            return gs_error_set(err, GS_ERR_INPUT, "--set", 0, NULL,
-                                "expected key.path=value, got '%s'", sets[i]);
+            return gs_error_set(err, GS_ERR_INPUT, "--set", 0, NULL, "expected key.path=value, got '%s'", sets[i]);
         char key[128];
         size_t len = (size_t)(eq - sets[i]);
         if (len >= sizeof key) return gs_error_set(err, GS_ERR_INPUT, "--set", 0, NULL, "key too long");
@@ -156,8 +179,10 @@ static void scene_name(const char *path, char *out, size_t size)
     const char *slash = strrchr(path, '/');
     const char *base = slash ? slash + 1 : path;
     size_t len = strlen(base);
-    if (len > 5 && !strcmp(base + len - 5, ".yaml")) len -= 5;
-    else if (len > 4 && !strcmp(base + len - 4, ".yml")) len -= 4;
+    if (len > 5 && !strcmp(base + len - 5, ".yaml"))
+        len -= 5;
+    else if (len > 4 && !strcmp(base + len - 4, ".yml"))
+        len -= 4;
     if (len >= size) len = size - 1;
     memcpy(out, base, len);
     out[len] = '\0';
@@ -181,8 +206,7 @@ static int check_render(const gs_scene *sc, const gs_ynode *root, gs_error *err)
     const gs_ynode *fps = gs_ytree_find(root, "render.fps");
     if (fps && r->fps != floor(r->fps))
         return gs_key_error(err, fps, "render.fps",
-                            "must be a whole number of frames per second (the video's frame rate), got %.10g",
-                            r->fps);
+                            "must be a whole number of frames per second (the video's frame rate), got %.10g", r->fps);
     const gs_ynode *start = gs_ytree_find(root, "render.start_s");
     const gs_ynode *end = gs_ytree_find(root, "render.end_s");
     double duration = sc->sim.duration_s;
@@ -235,7 +259,8 @@ static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
             int later = is_later(n, given_node);
             return gs_key_error(err, later ? n : given_node, later ? modes[i] : given,
                                 "give only one of control.rudder_deg, control.schedule and "
-                                "control.heading_target_deg (%s is given too)", later ? given : modes[i]);
+                                "control.heading_target_deg (%s is given too)",
+                                later ? given : modes[i]);
         }
         given = modes[i];
         given_node = n;
@@ -252,8 +277,7 @@ static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
         double dt = sc->sim.dt_s > 0 ? sc->sim.dt_s : 0.01;
         double k = sc->sim.output_period_s / dt;
         if (k < 1 - 1e-9 || fabs(k - (double)(long)(k + 0.5)) > 1e-6 * k)
-            return error_at(root, "sim.output_period_s", path, err,
-                            "must be a whole multiple of sim.dt_s");
+            return error_at(root, "sim.output_period_s", path, err, "must be a whole multiple of sim.dt_s");
     }
     return check_render(sc, root, err);
 }
@@ -273,8 +297,10 @@ static void default_vehicle_file(char *out, size_t size)
     }
     snprintf(out, size, "%s/%s", GLIDESIM_SOURCE_DIR, rel);
     f = fopen(out, "rb");
-    if (f) fclose(f);
-    else out[0] = '\0';
+    if (f)
+        fclose(f);
+    else
+        out[0] = '\0';
 }
 
 /* A named file's errors carry its naming line: "cannot open" at the scene

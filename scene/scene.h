@@ -11,43 +11,42 @@
 
 /* The scene's render: section (zero / "" fields mean the documented default). */
 typedef struct gs_render_settings {
-    int width, height;            /* 0 -> 1280 x 720; must be even */
-    double fps;                   /* 0 -> 30 */
-    char camera[32];              /* follow | side | top | underwater; "" -> follow */
-    double camera_distance_m;     /* 0 -> the camera's own default */
-    double camera_elevation_deg;  /* 0 -> default */
-    double camera_azimuth_deg;    /* 0 -> default (relative to the float's heading for follow) */
-    double camera_fov_deg;        /* 0 -> default */
-    int png_every;                /* 0: no PNGs; k: every k-th frame */
-    int video;                    /* -1 off, 0 default (on), 1 on */
-    char video_file[256];         /* "" -> <scene name>.mp4 in the output folder */
-    char codec[32];               /* "" -> libx264, falling back to mpeg4 */
-    int crf;                      /* 0 -> 20 */
-    char preset[32];              /* "" -> veryfast */
-    char backend[16];             /* osmesa | egl; "" -> osmesa */
-    char layout[16];              /* plain | figure; "" -> plain */
-    double tension_max_n;         /* top of the umbilical's colour bar; 0 -> 1000 N */
-    double start_s, end_s;        /* rendered time span; 0/0 -> the whole run */
+    int width, height;           /* 0 -> 1280 x 720; must be even */
+    double fps;                  /* 0 -> 30 */
+    char camera[32];             /* follow | side | top | underwater; "" -> follow */
+    double camera_distance_m;    /* 0 -> the camera's own default */
+    double camera_elevation_deg; /* 0 -> default */
+    double camera_azimuth_deg;   /* 0 -> default (relative to the float's heading for follow) */
+    double camera_fov_deg;       /* 0 -> default */
+    int png_every;               /* 0: no PNGs; k: every k-th frame */
+    int video;                   /* -1 off, 0 default (on), 1 on */
+    char video_file[256];        /* "" -> <scene name>.mp4 in the output folder */
+    char codec[32];              /* "" -> libx264, falling back to mpeg4 */
+    int crf;                     /* 0 -> 20 */
+    char preset[32];             /* "" -> veryfast */
+    char backend[16];            /* osmesa | egl; "" -> osmesa */
+    char layout[16];             /* plain | figure; "" -> plain */
+    double tension_max_n;        /* top of the umbilical's colour bar; 0 -> 1000 N */
+    double start_s, end_s;       /* rendered time span; 0/0 -> the whole run */
 } gs_render_settings;
 
 typedef struct gs_scene {
-    char path[512];               /* as given */
-    char name[128];               /* file name without directory and .yaml */
-    gs_sim_desc sim;              /* defaults resolved */
+    char path[512];  /* as given */
+    char name[128];  /* file name without directory and .yaml */
+    gs_sim_desc sim; /* defaults resolved */
     gs_render_settings render;
-    char vehicle_file[512];       /* resolved path of the vehicle YAML */
-    char rao_file[512];           /* "" -> built-in RAOs */
-    char polar_file[512];         /* "" -> built-in NACA0012 polar */
-    gs_rao_data rao;              /* loaded when rao_file is set; sim.loads.rao points here
-                                   * (so a copied gs_scene still points at the original) */
+    char vehicle_file[512]; /* resolved path of the vehicle YAML */
+    char rao_file[512];     /* "" -> built-in RAOs */
+    char polar_file[512];   /* "" -> built-in NACA0012 polar */
+    gs_rao_data rao;        /* loaded when rao_file is set; sim.loads.rao points here
+                             * (so a copied gs_scene still points at the original) */
     int rao_loaded;
 } gs_scene;
 
 /* Loads path, applies the "--set key.path=value" overrides (value parsed as
  * YAML), resolves defaults and checks everything. On error returns -1 and err
  * names file, line and key. Nothing is written anywhere. */
-int gs_scene_load(gs_scene *sc, const char *path, const char *const *sets, int nsets,
-                  gs_error *err);
+int gs_scene_load(gs_scene *sc, const char *path, const char *const *sets, int nsets, gs_error *err);
 void gs_scene_free(gs_scene *sc);
 
 /* The documented defaults filled in (camera distance, elevation, azimuth and

@@ -25,9 +25,13 @@ static void write_section(gs_json *j, const gs_keys_desc *d, const char *name)
  * sc->sim is resolved). The rudder limits and sample period are the PID's. */
 static void write_control(gs_json *j, const gs_keys_desc *d, const gs_control_desc *c)
 {
-    static const char *const PID_KEYS[] = {"control.heading_target_deg", "control.kp", "control.ki",
-                                           "control.kd", "control.rudder_max_deg",
-                                           "control.rudder_rate_max_deg_s", "control.sample_period_s"};
+    static const char *const PID_KEYS[] = {"control.heading_target_deg",
+                                           "control.kp",
+                                           "control.ki",
+                                           "control.kd",
+                                           "control.rudder_max_deg",
+                                           "control.rudder_rate_max_deg_s",
+                                           "control.sample_period_s"};
     int pid = c->mode == GS_CONTROL_HEADING_PID;
     gs_json_key(j, "control");
     gs_json_object_begin(j);
@@ -71,8 +75,10 @@ void gs_scene_write_json(const gs_scene *sc, FILE *f, int indent)
     gs_json_key(&j, "vehicle");
     gs_json_object_begin(&j);
     gs_json_key(&j, "file");
-    if (sc->vehicle_file[0]) gs_json_string(&j, sc->vehicle_file);
-    else gs_json_string(&j, "built-in gs_vehicle_paper()");
+    if (sc->vehicle_file[0])
+        gs_json_string(&j, sc->vehicle_file);
+    else
+        gs_json_string(&j, "built-in gs_vehicle_paper()");
     gs_vehicle_values vv;
     memset(&vv, 0, sizeof vv);
     vv.v = sc->sim.vehicle;

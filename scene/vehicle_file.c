@@ -9,24 +9,25 @@
 #include "keys.h"
 
 #define VOFF(field) offsetof(gs_vehicle_values, field)
-#define NUM(name, field, lo, hi, fl) {name, GS_KEY_NUMBER, VOFF(field), 0, 0, lo, hi, fl, NULL}
+#define NUM(name, field, lo, hi, fl)                                                                                   \
+    {                                                                                                                  \
+        name, GS_KEY_NUMBER, VOFF(field), 0, 0, lo, hi, fl, NULL                                                       \
+    }
 /* Sizes and forces: positive; zero would mean "the paper value" to the sim. */
-#define POS(name, field, hi) NUM(name, field, 0, hi, GS_KEY_MIN_OPEN)
+#define POS(name, field, hi)    NUM(name, field, 0, hi, GS_KEY_MIN_OPEN)
 #define NONNEG(name, field, hi) NUM(name, field, 0, hi, 0)
 
-#define BODY(sec, part)                                                          \
-    POS(sec ".mass_kg", part.body.mass_kg, 1e5),                                 \
-    POS(sec ".izz_kg_m2", part.body.izz_kg_m2, 1e5),                             \
-    NONNEG(sec ".added_mass_surge_kg", part.body.added_mass_surge_kg, 1e5),      \
-    NONNEG(sec ".added_mass_sway_kg", part.body.added_mass_sway_kg, 1e5),        \
-    NONNEG(sec ".added_mass_heave_kg", part.body.added_mass_heave_kg, 1e5),      \
-    NONNEG(sec ".added_inertia_yaw_kg_m2", part.body.added_inertia_yaw_kg_m2, 1e5), \
-    NONNEG(sec ".drag_surge_kg_m", part.body.drag_surge_kg_m, 1e6),              \
-    NONNEG(sec ".drag_sway_kg_m", part.body.drag_sway_kg_m, 1e6),                \
-    NONNEG(sec ".drag_heave_kg_m", part.body.drag_heave_kg_m, 1e6),              \
-    NONNEG(sec ".drag_yaw_kg_m2", part.body.drag_yaw_kg_m2, 1e6),                \
-    POS(sec ".length_m", part.body.length_m, 100),                               \
-    POS(sec ".beam_m", part.body.beam_m, 100)
+#define BODY(sec, part)                                                                                                \
+    POS(sec ".mass_kg", part.body.mass_kg, 1e5), POS(sec ".izz_kg_m2", part.body.izz_kg_m2, 1e5),                      \
+        NONNEG(sec ".added_mass_surge_kg", part.body.added_mass_surge_kg, 1e5),                                        \
+        NONNEG(sec ".added_mass_sway_kg", part.body.added_mass_sway_kg, 1e5),                                          \
+        NONNEG(sec ".added_mass_heave_kg", part.body.added_mass_heave_kg, 1e5),                                        \
+        NONNEG(sec ".added_inertia_yaw_kg_m2", part.body.added_inertia_yaw_kg_m2, 1e5),                                \
+        NONNEG(sec ".drag_surge_kg_m", part.body.drag_surge_kg_m, 1e6),                                                \
+        NONNEG(sec ".drag_sway_kg_m", part.body.drag_sway_kg_m, 1e6),                                                  \
+        NONNEG(sec ".drag_heave_kg_m", part.body.drag_heave_kg_m, 1e6),                                                \
+        NONNEG(sec ".drag_yaw_kg_m2", part.body.drag_yaw_kg_m2, 1e6), POS(sec ".length_m", part.body.length_m, 100),   \
+        POS(sec ".beam_m", part.body.beam_m, 100)
 
 static const char *const UMBILICAL_MODELS[] = {"spring", NULL};
 
@@ -42,8 +43,8 @@ static const gs_key_spec VEHICLE_KEYS[] = {
     {"glider.foil_count", GS_KEY_INT, VOFF(v.sg.foil_count), 0, 0, 0, 100, 0, NULL},
     POS("glider.foil_area_m2", v.sg.foil_area_m2, 10),
     {"glider.foil_stop_deg", GS_KEY_NUMBER, VOFF(v.sg.foil_stop_rad), 0, GS_DEG, 0, 90, GS_KEY_MIN_OPEN, NULL},
-    {"glider.foil_polar_file", GS_KEY_PATH, VOFF(polar_file), sizeof(((gs_vehicle_values *)0)->polar_file),
-     0, 0, 0, 0, NULL},
+    {"glider.foil_polar_file", GS_KEY_PATH, VOFF(polar_file), sizeof(((gs_vehicle_values *)0)->polar_file), 0, 0, 0, 0,
+     NULL},
     POS("glider.rudder_area_m2", v.sg.rudder_area_m2, 10),
     POS("glider.rudder_arm_m", v.sg.rudder_arm_m, 10),
     POS("glider.rudder_lift_slope_per_rad", v.sg.rudder_lift_slope_per_rad, 20),

@@ -13,8 +13,8 @@
 
 typedef struct gs_vehicle_values {
     gs_vehicle v;
-    char polar_file[512];       /* glider.foil_polar_file, resolved; "" -> built-in */
-    gs_file_ref polar_ref;      /* where polar_file was named (for messages) */
+    char polar_file[512];  /* glider.foil_polar_file, resolved; "" -> built-in */
+    gs_file_ref polar_ref; /* where polar_file was named (for messages) */
 } gs_vehicle_values;
 
 /* Reads a vehicle file into vv (on top of what vv holds). */

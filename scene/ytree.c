@@ -81,15 +81,12 @@ static int node_append(gs_ynode *parent, const char *key, int key_line, gs_ynode
 typedef struct convert_ctx {
     yaml_document_t *doc;
     const char *origin;
-    int from_set;        /* lines are meaningless for --set values */
+    int from_set; /* lines are meaningless for --set values */
     long nodes;
     gs_error *err;
 } convert_ctx;
 
-static int mark_line(const convert_ctx *c, yaml_mark_t m)
-{
-    return c->from_set ? 0 : (int)m.line + 1;
-}
+static int mark_line(const convert_ctx *c, yaml_mark_t m) { return c->from_set ? 0 : (int)m.line + 1; }
 
 static gs_ynode *convert(convert_ctx *c, yaml_node_t *yn, int depth, const char *path)
 {
@@ -177,8 +174,8 @@ static gs_ynode *load(yaml_parser_t *parser, const char *origin, int from_set, g
     if (!yaml_parser_load(parser, &doc)) {
         int line = from_set ? 0 : (int)parser->problem_mark.line + 1;
         gs_error_set(err, GS_ERR_INPUT, origin, line, NULL, "YAML syntax error: %s%s%s",
-                     parser->problem ? parser->problem : "unknown problem",
-                     parser->context ? " " : "", parser->context ? parser->context : "");
+                     parser->problem ? parser->problem : "unknown problem", parser->context ? " " : "",
+                     parser->context ? parser->context : "");
         return NULL;
     }
     gs_ynode *root = NULL;
@@ -312,8 +309,8 @@ int gs_ytree_set(gs_ynode *root, const char *path, gs_ynode *value, gs_error *er
         size_t len = dot ? (size_t)(dot - p) : strlen(p);
         if (cur->kind != GS_YNODE_MAP) {
             gs_ytree_free(value);
-            return gs_error_set(err, GS_ERR_INPUT, "--set", 0, path,
-                                "'%.*s' is inside a value that is not a section", (int)len, p);
+            return gs_error_set(err, GS_ERR_INPUT, "--set", 0, path, "'%.*s' is inside a value that is not a section",
+                                (int)len, p);
         }
         char key[128];
         if (len >= sizeof key) {

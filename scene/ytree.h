@@ -7,22 +7,18 @@
 
 #include "../sim/error.h"
 
-typedef enum gs_ynode_kind {
-    GS_YNODE_SCALAR = 0,
-    GS_YNODE_SEQ,
-    GS_YNODE_MAP
-} gs_ynode_kind;
+typedef enum gs_ynode_kind { GS_YNODE_SCALAR = 0, GS_YNODE_SEQ, GS_YNODE_MAP } gs_ynode_kind;
 
 typedef struct gs_ynode gs_ynode;
 struct gs_ynode {
     gs_ynode_kind kind;
-    char *origin;          /* file path, or "--set" */
-    int line;              /* 1-based; 0 for --set values */
-    char *text;            /* scalar text ("" for an empty value) */
-    int quoted;            /* scalar was quoted: a string, never a number */
-    int n, cap;            /* children */
-    char **keys;           /* map keys (NULL for sequences) */
-    int *key_lines;        /* line of each key */
+    char *origin;   /* file path, or "--set" */
+    int line;       /* 1-based; 0 for --set values */
+    char *text;     /* scalar text ("" for an empty value) */
+    int quoted;     /* scalar was quoted: a string, never a number */
+    int n, cap;     /* children */
+    char **keys;    /* map keys (NULL for sequences) */
+    int *key_lines; /* line of each key */
     gs_ynode **items;
 };
 

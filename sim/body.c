@@ -31,8 +31,8 @@ void gs_body_kinematics(const gs_body_state *s, gs_heading h, gs_body_state *ds)
     ds->heading_rad = s->r_rad_s;
 }
 
-void gs_body_accelerations(const gs_body_params *p, const gs_body_state *s, double uc, double vc,
-                           const double tau[4], double acc[4])
+void gs_body_accelerations(const gs_body_params *p, const gs_body_state *s, double uc, double vc, const double tau[4],
+                           double acc[4])
 {
     double ur = s->u_m_s - uc, vr = s->v_m_s - vc, wr = s->w_m_s, r = s->r_rad_s;
     /* a constant NED current turns in body axes: d(nu_c)/dt = (r vc, -r uc) */

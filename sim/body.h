@@ -26,7 +26,7 @@ void gs_body_to_ned(gs_heading h, double x, double y, double *n, double *e);
 
 /* Accelerations (u', v', w', r') given external loads tau (X, Y, Z, N; body
  * axes, restoring included by the caller) and the current (uc, vc) in body axes. */
-void gs_body_accelerations(const gs_body_params *p, const gs_body_state *s, double uc, double vc,
-                           const double tau[4], double acc[4]);
+void gs_body_accelerations(const gs_body_params *p, const gs_body_state *s, double uc, double vc, const double tau[4],
+                           double acc[4]);
 
 #endif

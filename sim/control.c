@@ -35,13 +35,16 @@ int gs_control_desc_check(const gs_control_desc *d, gs_error *err)
         if (!isfinite(d->schedule[i].t_s) || !isfinite(d->schedule[i].rudder_rad))
             return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "control.schedule", "entry %d is not finite", i + 1);
         if (i > 0 && !(d->schedule[i].t_s > d->schedule[i - 1].t_s))
-            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "control.schedule",
-                                "times must increase (entry %d)", i + 1);
+            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "control.schedule", "times must increase (entry %d)",
+                                i + 1);
         if (fabs(d->schedule[i].rudder_rad) > 90.0 * GS_DEG)
-            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "control.schedule",
-                                "entry %d: rudder beyond +/-90 deg", i + 1);
+            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "control.schedule", "entry %d: rudder beyond +/-90 deg",
+                                i + 1);
     }
-    const struct { const char *key; double v, lo, hi; } f[] = {
+    const struct {
+        const char *key;
+        double v, lo, hi;
+    } f[] = {
         {"control.heading_target_deg", d->heading_target_rad / GS_DEG, -360.0, 360.0},
         {"control.kp", d->kp, 0.0, 1e3},
         {"control.ki", d->ki, 0.0, 1e3},
@@ -52,8 +55,8 @@ int gs_control_desc_check(const gs_control_desc *d, gs_error *err)
     };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         if (!isfinite(f[i].v) || f[i].v < f[i].lo || f[i].v > f[i].hi)
-            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, f[i].key, "must be in [%g, %g], got %.10g",
-                                f[i].lo, f[i].hi, f[i].v);
+            return gs_error_set(err, GS_ERR_INPUT, NULL, 0, f[i].key, "must be in [%g, %g], got %.10g", f[i].lo,
+                                f[i].hi, f[i].v);
     return 0;
 }
 

@@ -15,9 +15,11 @@ double gs_current_speed(const gs_current_desc *d, double z_m)
 {
     double speed = d->speed_m_s;
     if (speed != 0.0 && d->profile == GS_CURRENT_POWER_LAW) {
-        double h = d->water_depth_m - z_m;          /* height above the seabed */
-        if (h <= 0.0) speed = 0.0;
-        else if (h < d->water_depth_m) speed *= gs_pow(h / d->water_depth_m, d->exponent);
+        double h = d->water_depth_m - z_m; /* height above the seabed */
+        if (h <= 0.0)
+            speed = 0.0;
+        else if (h < d->water_depth_m)
+            speed *= gs_pow(h / d->water_depth_m, d->exponent);
     }
     return speed;
 }

@@ -5,16 +5,16 @@
 #define GS_CURRENT_H
 
 typedef enum gs_current_profile {
-    GS_CURRENT_POWER_LAW = 0,   /* the paper's 1/7 law */
+    GS_CURRENT_POWER_LAW = 0, /* the paper's 1/7 law */
     GS_CURRENT_UNIFORM
 } gs_current_profile;
 
 typedef struct gs_current_desc {
-    double speed_m_s;           /* at the surface */
-    double direction_rad;       /* flows toward; 0 = north, pi/2 = east */
+    double speed_m_s;     /* at the surface */
+    double direction_rad; /* flows toward; 0 = north, pi/2 = east */
     gs_current_profile profile;
-    double water_depth_m;       /* h_w; 0 -> 100 */
-    double exponent;            /* 0 -> 1/7 */
+    double water_depth_m; /* h_w; 0 -> 100 */
+    double exponent;      /* 0 -> 1/7 */
 } gs_current_desc;
 
 gs_current_desc gs_current_desc_resolve(const gs_current_desc *d);

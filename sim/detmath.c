@@ -28,10 +28,10 @@ static inline double sin_poly(double r)
 {
     double z = r * r;
     double p = z * (-1.0 / 355687428096000.0) + 1.0 / 1307674368000.0; /* -1/17!, 1/15! */
-    p = p * z - 1.0 / 6227020800.0;               /* 1/13! */
-    p = p * z + 1.0 / 39916800.0;                 /* 1/11! */
-    p = p * z - 1.0 / 362880.0;                   /* 1/9! */
-    p = p * z + 1.0 / 5040.0;                     /* 1/7! */
+    p = p * z - 1.0 / 6227020800.0;                                    /* 1/13! */
+    p = p * z + 1.0 / 39916800.0;                                      /* 1/11! */
+    p = p * z - 1.0 / 362880.0;                                        /* 1/9! */
+    p = p * z + 1.0 / 5040.0;                                          /* 1/7! */
     p = p * z - 1.0 / 120.0;
     p = p * z + 1.0 / 6.0;
     return r - r * z * p;
@@ -41,10 +41,10 @@ static inline double cos_poly(double r)
 {
     double z = r * r;
     double p = z * (1.0 / 6402373705728000.0) - 1.0 / 20922789888000.0; /* 1/18!, -1/16! */
-    p = p * z + 1.0 / 87178291200.0;              /* 1/14! */
-    p = p * z - 1.0 / 479001600.0;                /* -1/12! */
-    p = p * z + 1.0 / 3628800.0;                  /* 1/10! */
-    p = p * z - 1.0 / 40320.0;                    /* -1/8! */
+    p = p * z + 1.0 / 87178291200.0;                                    /* 1/14! */
+    p = p * z - 1.0 / 479001600.0;                                      /* -1/12! */
+    p = p * z + 1.0 / 3628800.0;                                        /* 1/10! */
+    p = p * z - 1.0 / 40320.0;                                          /* -1/8! */
     p = p * z + 1.0 / 720.0;
     p = p * z - 1.0 / 24.0;
     p = p * z + 0.5;
@@ -64,8 +64,18 @@ static inline void sincos_one(double x, double *s, double *c)
 }
 
 void gs_sincos(double x, double *s, double *c) { sincos_one(x, s, c); }
-double gs_sin(double x) { double s, c; sincos_one(x, &s, &c); return s; }
-double gs_cos(double x) { double s, c; sincos_one(x, &s, &c); return c; }
+double gs_sin(double x)
+{
+    double s, c;
+    sincos_one(x, &s, &c);
+    return s;
+}
+double gs_cos(double x)
+{
+    double s, c;
+    sincos_one(x, &s, &c);
+    return c;
+}
 
 /* Two lanes at a time (one SSE2 register; wider ISAs just use more) with GCC/Clang vector extensions: element-wise IEEE
  * operations only, so each lane gives exactly the scalar sincos_one result
@@ -139,8 +149,8 @@ static inline double exp_one(double x)
     if (x < -708.0) return 0.0;
     if (x > 709.0) return 1.0 / 0.0;
     double n = round_nearest(x * INV_LN2);
-    double r = (x - n * LN2_HI) - n * LN2_LO;   /* |r| <= ln2/2 */
-    double p = 1.0 / 6227020800.0;              /* 1/13! */
+    double r = (x - n * LN2_HI) - n * LN2_LO; /* |r| <= ln2/2 */
+    double p = 1.0 / 6227020800.0;            /* 1/13! */
     p = p * r + 1.0 / 479001600.0;
     p = p * r + 1.0 / 39916800.0;
     p = p * r + 1.0 / 3628800.0;
@@ -185,7 +195,10 @@ double gs_log(double x)
     b = (b & 0x000fffffffffffffull) | 0x3ff0000000000000ull; /* m in [1,2) */
     double m;
     memcpy(&m, &b, sizeof m);
-    if (m > 1.4142135623730951) { m *= 0.5; e += 1; }
+    if (m > 1.4142135623730951) {
+        m *= 0.5;
+        e += 1;
+    }
     double s = (m - 1.0) / (m + 1.0);
     double z = s * s;
     double p = 1.0 / 23.0;

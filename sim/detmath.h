@@ -15,9 +15,9 @@
 void gs_sincos(double x, double *s, double *c);
 double gs_sin(double x);
 double gs_cos(double x);
-double gs_exp(double x);   /* x below -708 gives 0, above 709 gives +inf */
-double gs_log(double x);   /* x > 0 and finite */
-double gs_pow(double x, double y); /* x > 0 */
+double gs_exp(double x);             /* x below -708 gives 0, above 709 gives +inf */
+double gs_log(double x);             /* x > 0 and finite */
+double gs_pow(double x, double y);   /* x > 0 */
 double gs_atan2(double y, double x); /* as atan2 for finite arguments; (0, 0) gives 0 */
 
 /* s[i], c[i] = sin, cos of x[i]; s or c may be NULL. */

@@ -14,8 +14,8 @@ int gs_drift_make(gs_drift *d, const gs_wave_field *wf, const gs_vehicle *v)
     memset(d, 0, sizeof *d);
     d->n = wf->n;
     size_t n = (size_t)(wf->n > 0 ? wf->n : 1);
-    double **arrs[] = {&d->cos_dir, &d->sin_dir, &d->mean_x, &d->mean_y, &d->root_x, &d->root_y,
-                       &d->dcos_x, &d->dcos_y};
+    double **arrs[] = {&d->cos_dir, &d->sin_dir, &d->mean_x, &d->mean_y,
+                       &d->root_x,  &d->root_y,  &d->dcos_x, &d->dcos_y};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++)
         if (!(*arrs[k] = calloc(n, sizeof(double)))) {
             gs_drift_free(d);
@@ -58,8 +58,8 @@ void gs_drift_free(gs_drift *d)
 /* One axis with direction cosines dc_i (coefficient D_i = c_i dc_i |dc_i|).
  * Mean: sum a^2 c dc|dc|. Newman: |A+|^2 - |A-|^2 with
  * A+- = sum over dc >= 0 / dc < 0 of a sqrt(c) |dc| e^{i phi}. */
-static double axis_force(int n, const double *mean, const double *root, const double *dc,
-                         const double *cph, const double *sph, int mean_only)
+static double axis_force(int n, const double *mean, const double *root, const double *dc, const double *cph,
+                         const double *sph, int mean_only)
 {
     if (mean_only) {
         double f = 0.0;
@@ -81,8 +81,7 @@ static double axis_force(int n, const double *mean, const double *root, const do
 /* Long-crested sea: one direction cosine for all components, so each axis is
  * dc|dc| times a heading-free sum, and root_y = root_x sqrt(L/B), so the one
  * sum |sum root_x e^{i phi}|^2 serves both axes. */
-void gs_drift_one_direction(const gs_drift *d, double psi, int mean_only, double abs2_root_sum,
-                            double *fx, double *fy)
+void gs_drift_one_direction(const gs_drift *d, double psi, int mean_only, double abs2_root_sum, double *fx, double *fy)
 {
     double sp, cp;
     gs_sincos(psi, &sp, &cp);
@@ -93,8 +92,8 @@ void gs_drift_one_direction(const gs_drift *d, double psi, int mean_only, double
     *fy = dcy * fabs(dcy) * sy;
 }
 
-void gs_drift_forces(gs_drift *d, const gs_wave_field *wf, double psi, const double *cph,
-                     const double *sph, int mean_only, double *fx, double *fy)
+void gs_drift_forces(gs_drift *d, const gs_wave_field *wf, double psi, const double *cph, const double *sph,
+                     int mean_only, double *fx, double *fy)
 {
     if (d->one_direction) {
         double re = 0.0, im = 0.0;

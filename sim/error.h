@@ -7,17 +7,17 @@
 
 typedef enum gs_error_kind {
     GS_ERR_NONE = 0,
-    GS_ERR_INPUT,      /* bad scene, file or command line: exit status 2 */
-    GS_ERR_DIVERGED,   /* numerical blow-up during a run */
-    GS_ERR_IO,         /* cannot write an output */
+    GS_ERR_INPUT,    /* bad scene, file or command line: exit status 2 */
+    GS_ERR_DIVERGED, /* numerical blow-up during a run */
+    GS_ERR_IO,       /* cannot write an output */
     GS_ERR_INTERNAL
 } gs_error_kind;
 
 typedef struct gs_error {
     gs_error_kind kind;
-    char file[512];    /* "" when not about a file */
-    int line;          /* 0 when unknown */
-    char key[128];     /* "" when not about a key */
+    char file[512]; /* "" when not about a file */
+    int line;       /* 0 when unknown */
+    char key[128];  /* "" when not about a key */
     char message[512];
 } gs_error;
 
@@ -28,8 +28,8 @@ typedef struct gs_error {
 #endif
 
 /* Fills err (may be NULL) and returns -1, so callers can `return gs_error_set(...)`. */
-int gs_error_set(gs_error *err, gs_error_kind kind, const char *file, int line,
-                 const char *key, const char *fmt, ...) GS_PRINTF(6, 7);
+int gs_error_set(gs_error *err, gs_error_kind kind, const char *file, int line, const char *key, const char *fmt, ...)
+    GS_PRINTF(6, 7);
 /* "file:line: key: message" with the parts that are known. */
 void gs_error_format(const gs_error *err, char *buf, int size);
 

@@ -19,14 +19,14 @@ typedef struct fused_in {
 } fused_in;
 
 typedef struct fused_out {
-    double f0[GS_MODES], f1[GS_MODES];   /* RAO sums on heading rows h0, h1 */
-    double dre, dim;                     /* drift: sum root e^{i phi} */
+    double f0[GS_MODES], f1[GS_MODES]; /* RAO sums on heading rows h0, h1 */
+    double dre, dim;                   /* drift: sum root e^{i phi} */
 } fused_out;
 
 /* Vector loads spelled out with memcpy (no alignment assumed); passing v4d
  * by value across functions would tie the ABI to AVX, so none do. */
 #define LOAD4(dst, p) memcpy(&(dst), (p), sizeof(v4d))
-#define HSUM4(v) (((v)[0] + (v)[1]) + ((v)[2] + (v)[3]))
+#define HSUM4(v)      (((v)[0] + (v)[1]) + ((v)[2] + (v)[3]))
 
 /* sin/cos of a small angle (|th| <= 0.05), as wave_phasor.c */
 static inline double small_sin(double th, double a)
@@ -102,14 +102,21 @@ static int fused_possible(const gs_rao_table *rao, const gs_drift *drift, const 
 }
 
 static void add_fused(const gs_float_waves_desc *d, const gs_wave_field *wf, const gs_rao_table *rao,
-                      const gs_drift *drift, const gs_wave_phasor *ph, double x, double y, double psi,
-                      double t, double tau[4])
+                      const gs_drift *drift, const gs_wave_phasor *ph, double x, double y, double psi, double t,
+                      double tau[4])
 {
     int h0, h1;
     double w1;
     gs_rao_head_weights(rao, wf->dir_rad[0] - psi, &h0, &h1, &w1);
-    fused_in in = {.n = wf->n, .dt = t - ph->t0, .dx = x - ph->x0, .dy = y - ph->y0,
-                   .w = wf->omega_rad_s, .kx = wf->kx, .ky = wf->ky, .c0 = ph->c0, .s0 = ph->s0,
+    fused_in in = {.n = wf->n,
+                   .dt = t - ph->t0,
+                   .dx = x - ph->x0,
+                   .dy = y - ph->y0,
+                   .w = wf->omega_rad_s,
+                   .kx = wf->kx,
+                   .ky = wf->ky,
+                   .c0 = ph->c0,
+                   .s0 = ph->s0,
                    .root = drift->root_x};
     for (int m = 0; m < GS_MODES; m++) {
         in.r0[m] = gs_rao_row_re(rao, h0, m);
@@ -129,9 +136,9 @@ static void add_fused(const gs_float_waves_desc *d, const gs_wave_field *wf, con
     }
 }
 
-void gs_float_waves_add(const gs_float_waves_desc *d, const gs_wave_field *wf, const gs_rao_table *rao,
-                        gs_drift *drift, gs_wave_phasor *ph, double x, double y, double psi, double t,
-                        double *cph, double *sph, double tau[4])
+void gs_float_waves_add(const gs_float_waves_desc *d, const gs_wave_field *wf, const gs_rao_table *rao, gs_drift *drift,
+                        gs_wave_phasor *ph, double x, double y, double psi, double t, double *cph, double *sph,
+                        double tau[4])
 {
     if (wf->n == 0 || (!d->first_order && !d->drift)) return;
     if (fused_possible(rao, drift, ph, wf, x, y, t)) {

@@ -12,9 +12,9 @@ void gs_foil_forces(const gs_glider_params *p, double ur, double wr, gs_foil_res
     double v = sqrt(v2);
     out->fx_n = out->fz_n = out->aoa_rad = out->pitch_rad = 0.0;
     if (v < 1e-9 || p->foil_count == 0) return;
-    double flow = gs_atan2(fabs(wr), fabs(ur));        /* flow angle to the horizontal */
+    double flow = gs_atan2(fabs(wr), fabs(ur)); /* flow angle to the horizontal */
     double aoa = flow > p->foil_stop_rad ? flow - p->foil_stop_rad : 0.0;
-    double up = wr < 0.0 ? 1.0 : -1.0;              /* rising glider: foil nose up */
+    double up = wr < 0.0 ? 1.0 : -1.0; /* rising glider: foil nose up */
     out->pitch_rad = up * (flow < p->foil_stop_rad ? flow : p->foil_stop_rad);
     out->aoa_rad = aoa;
     double cl, cd;

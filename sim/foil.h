@@ -11,9 +11,9 @@
 #include "vehicle.h"
 
 typedef struct gs_foil_result {
-    double fx_n, fz_n;       /* on the glider, body axes (z down) */
-    double pitch_rad;        /* foil chord to glider x axis, nose up positive */
-    double aoa_rad;          /* angle of attack (>= 0) */
+    double fx_n, fz_n; /* on the glider, body axes (z down) */
+    double pitch_rad;  /* foil chord to glider x axis, nose up positive */
+    double aoa_rad;    /* angle of attack (>= 0) */
 } gs_foil_result;
 
 /* ur, wr: velocity of the glider relative to the water, body axes. */

@@ -27,17 +27,17 @@ typedef struct gs_phase_stats {
 } gs_phase_stats;
 
 typedef struct gs_metrics {
-    int n_phases;               /* schedule mode only */
+    int n_phases; /* schedule mode only */
     gs_phase_stats phases[GS_PHASES_MAX];
-    int has_heading;            /* heading-PID mode */
+    int has_heading; /* heading-PID mode */
     double heading_target_rad;
-    double sf_mae_rad, sg_mae_rad;     /* over the whole run */
+    double sf_mae_rad, sg_mae_rad;                 /* over the whole run */
     double sf_mae_settled_rad, sg_mae_settled_rad; /* from GS_METRICS_SETTLE_S on */
-    double rudder_mv_rad;       /* mean |delta_k - delta_k-1| per control sample */
+    double rudder_mv_rad;                          /* mean |delta_k - delta_k-1| per control sample */
     double tension_mean_n, tension_max_n, slack_fraction;
-    double hs_realised_m;       /* 4 sigma of the elevation at the origin */
+    double hs_realised_m; /* 4 sigma of the elevation at the origin */
     double hs_target_m;
-    double sg_speed_mean_m_s;   /* mean surge speed over the whole run */
+    double sg_speed_mean_m_s; /* mean surge speed over the whole run */
     double sf_speed_mean_m_s;
 } gs_metrics;
 

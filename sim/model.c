@@ -27,9 +27,8 @@ int gs_model_make(gs_model *m, const gs_sim_desc *desc, const gs_wave_field *wf,
         gs_model_free(m);
         return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
     }
-    int rc = desc->loads.rao
-                 ? gs_rao_table_make_wamit(&m->rao, wf, desc->loads.rao, err)
-                 : gs_rao_table_make_box(&m->rao, wf, &desc->vehicle, !desc->loads.diffraction_off, err);
+    int rc = desc->loads.rao ? gs_rao_table_make_wamit(&m->rao, wf, desc->loads.rao, err)
+                             : gs_rao_table_make_box(&m->rao, wf, &desc->vehicle, !desc->loads.diffraction_off, err);
     if (rc || gs_umbilical_make(&m->umbilical, &desc->vehicle.umbilical, err)) {
         gs_model_free(m);
         return -1;
@@ -54,8 +53,8 @@ static void float_wave_loads(gs_model *m, double t, const gs_body_state *sf, dou
     gs_float_waves_desc fw = {.first_order = !d->loads.first_order_off,
                               .drift = d->loads.drift != GS_DRIFT_OFF,
                               .drift_mean_only = d->loads.drift == GS_DRIFT_MEAN};
-    gs_float_waves_add(&fw, m->wf, &m->rao, &m->drift, &m->phasor, sf->north_m, sf->east_m, sf->heading_rad,
-                       t, m->cos_phi, m->sin_phi, tau);
+    gs_float_waves_add(&fw, m->wf, &m->rao, &m->drift, &m->phasor, sf->north_m, sf->east_m, sf->heading_rad, t,
+                       m->cos_phi, m->sin_phi, tau);
 }
 
 static void add_ned_force(gs_heading h, const double f_ned[3], double tau[4])
@@ -75,8 +74,8 @@ static void current_in_body(const gs_model *m, gs_heading h, double z, double *u
 }
 
 /* All eight state rates of one body from its loads. */
-static void body_rates(const gs_body_params *p, const gs_body_state *b, gs_heading h, double uc,
-                       double vc, const double tau[4], gs_body_state *ds)
+static void body_rates(const gs_body_params *p, const gs_body_state *b, gs_heading h, double uc, double vc,
+                       const double tau[4], gs_body_state *ds)
 {
     double acc[4];
     gs_body_kinematics(b, h, ds);
@@ -87,8 +86,7 @@ static void body_rates(const gs_body_params *p, const gs_body_state *b, gs_headi
     ds->r_rad_s = acc[3];
 }
 
-static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_umbilical_forces *uf,
-                      gs_body_state *ds)
+static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_umbilical_forces *uf, gs_body_state *ds)
 {
     const gs_float_params *p = &m->desc->vehicle.sf;
     double tau[4] = {0};
@@ -104,8 +102,8 @@ static void float_rhs(gs_model *m, double t, const gs_body_state *sf, const gs_u
     body_rates(&p->body, sf, h, uc, vc, tau, ds);
 }
 
-static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_umbilical_forces *uf,
-                       gs_body_state *ds, gs_model_diag *diag)
+static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_umbilical_forces *uf, gs_body_state *ds,
+                       gs_model_diag *diag)
 {
     const gs_glider_params *p = &m->desc->vehicle.sg;
     double tau[4] = {0, 0, p->wet_weight_n, 0};
@@ -115,7 +113,7 @@ static void glider_rhs(gs_model *m, double t, const gs_body_state *sg, const gs_
     double uc, vc;
     current_in_body(m, h, sg->down_m, &uc, &vc);
     double ur = sg->u_m_s - uc, wr = sg->w_m_s;
-    double uf_r = ur, wf_r = wr;                     /* flow seen by the foils */
+    double uf_r = ur, wf_r = wr; /* flow seen by the foils */
     if (m->desc->loads.foil_orbital_velocity && m->wf->n > 0) {
         gs_wave_kinematics k;
         gs_wave_field_kinematics(m->wf, sg->north_m, sg->east_m, sg->down_m, t, &k);

@@ -15,15 +15,15 @@
 #define GS_STATE_DIM 16
 
 typedef struct gs_model {
-    const gs_sim_desc *desc;    /* resolved; owned by the sim */
+    const gs_sim_desc *desc; /* resolved; owned by the sim */
     const gs_wave_field *wf;
     gs_rao_table rao;
     gs_drift drift;
     gs_umbilical umbilical;
-    double rudder_rad;          /* input, held over the step */
+    double rudder_rad;               /* input, held over the step */
     double current_cos, current_sin; /* of the current's direction, once per run */
-    gs_wave_phasor phasor;      /* the components' phasors near the float */
-    double *cos_phi, *sin_phi;  /* scratch, wf->n */
+    gs_wave_phasor phasor;           /* the components' phasors near the float */
+    double *cos_phi, *sin_phi;       /* scratch, wf->n */
 } gs_model;
 
 /* What a sample reports beyond the state. */

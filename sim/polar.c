@@ -11,7 +11,7 @@
 void gs_polar_eval(const gs_polar *p, double alpha, double *cl, double *cd)
 {
     double sign = 1.0;
-    alpha = remainder(alpha, 2.0 * GS_PI);   /* (-pi, pi] up to the tie */
+    alpha = remainder(alpha, 2.0 * GS_PI); /* (-pi, pi] up to the tie */
     if (alpha < 0.0) {
         alpha = -alpha;
         sign = -1.0;
@@ -22,11 +22,13 @@ void gs_polar_eval(const gs_polar *p, double alpha, double *cl, double *cd)
         *cd = p->cd[n - 1];
         return;
     }
-    int lo = 0, hi = n - 1;          /* binary search: alpha_rad[lo] <= alpha < alpha_rad[hi] */
+    int lo = 0, hi = n - 1; /* binary search: alpha_rad[lo] <= alpha < alpha_rad[hi] */
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
-        if (p->alpha_rad[mid] <= alpha) lo = mid;
-        else hi = mid;
+        if (p->alpha_rad[mid] <= alpha)
+            lo = mid;
+        else
+            hi = mid;
     }
     double f = (alpha - p->alpha_rad[lo]) / (p->alpha_rad[hi] - p->alpha_rad[lo]);
     *cl = sign * (p->cl[lo] + f * (p->cl[hi] - p->cl[lo]));
@@ -92,7 +94,8 @@ int gs_polar_load_csv(gs_polar *p, const char *path, gs_error *err)
         double v[3];
         if (parse_row(s, v) || !isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2])) {
             fclose(f);
-            return gs_error_set(err, GS_ERR_INPUT, path, lineno, NULL, "expected three finite numbers 'alpha_deg,cl,cd'");
+            return gs_error_set(err, GS_ERR_INPUT, path, lineno, NULL,
+                                "expected three finite numbers 'alpha_deg,cl,cd'");
         }
         if (p->n == GS_POLAR_MAX) {
             fclose(f);

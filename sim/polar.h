@@ -9,8 +9,8 @@
 #define GS_POLAR_MAX 256
 
 typedef struct gs_polar {
-    int n;                              /* 0: no table */
-    double alpha_rad[GS_POLAR_MAX];     /* strictly increasing, from 0 to pi */
+    int n;                          /* 0: no table */
+    double alpha_rad[GS_POLAR_MAX]; /* strictly increasing, from 0 to pi */
     double cl[GS_POLAR_MAX];
     double cd[GS_POLAR_MAX];
 } gs_polar;

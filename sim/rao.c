@@ -10,7 +10,7 @@
 #include "constants.h"
 #include "detmath.h"
 
-#define N_HEAD 180   /* 2 deg steps */
+#define N_HEAD 180 /* 2 deg steps */
 
 static double sinc(double u) { return fabs(u) < 1e-8 ? 1.0 - u * u / 6.0 : gs_sin(u) / u; }
 
@@ -23,8 +23,8 @@ static double jfun(double a, double c)
     return s / (a * a) - c * co / a;
 }
 
-void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction,
-                double re[GS_MODES], double im[GS_MODES])
+void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction, double re[GS_MODES],
+                double im[GS_MODES])
 {
     const double rho = GS_RHO_KG_M3, g = GS_G_M_S2;
     double L = v->sf.body.length_m, B = v->sf.body.beam_m;
@@ -42,8 +42,8 @@ void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction,
     double f2 = 2.0 * rho * g * L * h * sx * gs_sin(0.5 * ky * B);
     /* heave on the real waterplane (A_wp / LB of the box), z up, in phase with eta */
     double f3 = rho * g * awp * ekt * sx * sy;
-    double n6 = 4.0 * rho * g * h * (gs_sin(0.5 * ky * B) * jfun(kx, 0.5 * L) -
-                                     gs_sin(0.5 * kx * L) * jfun(ky, 0.5 * B));
+    double n6 =
+        4.0 * rho * g * h * (gs_sin(0.5 * ky * B) * jfun(kx, 0.5 * L) - gs_sin(0.5 * kx * L) * jfun(ky, 0.5 * B));
     if (diffraction) {
         /* G.I. Taylor long-wave scattering: added mass x fluid acceleration */
         f1 *= 1.0 + v->sf.body.added_mass_surge_kg / (rho * vol);
@@ -55,7 +55,7 @@ void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction,
     im[GS_MODE_SURGE] = f1;
     re[GS_MODE_SWAY] = 0.0;
     im[GS_MODE_SWAY] = f2;
-    re[GS_MODE_HEAVE] = -f3;   /* z down */
+    re[GS_MODE_HEAVE] = -f3; /* z down */
     im[GS_MODE_HEAVE] = 0.0;
     re[GS_MODE_YAW] = n6;
     im[GS_MODE_YAW] = 0.0;
@@ -84,8 +84,7 @@ static size_t idx(const gs_rao_table *t, int head, int mode, int comp)
 
 static void table_finish(gs_rao_table *t, const gs_wave_field *wf);
 
-int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_vehicle *v,
-                          int diffraction, gs_error *err)
+int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_vehicle *v, int diffraction, gs_error *err)
 {
     if (table_alloc(t, wf->n, err)) return -1;
     for (int h = 0; h < t->n_head; h++)
@@ -127,7 +126,7 @@ static double dot_re(int n, const double *R, const double *I, const double *c, c
 void gs_rao_head_weights(const gs_rao_table *t, double beta, int *h0, int *h1, double *w1)
 {
     double u = beta / t->d_head_rad;
-    u -= t->n_head * floor(u / t->n_head);      /* [0, n_head) */
+    u -= t->n_head * floor(u / t->n_head); /* [0, n_head) */
     int h = (int)u;
     if (h >= t->n_head) h = 0;
     *h0 = h;
@@ -135,8 +134,8 @@ void gs_rao_head_weights(const gs_rao_table *t, double beta, int *h0, int *h1, d
     *w1 = u - h;
 }
 
-void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi,
-                   const double *cph, const double *sph, double f[GS_MODES])
+void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi, const double *cph, const double *sph,
+                   double f[GS_MODES])
 {
     int n = wf->n;
     if (t->one_direction) {
@@ -161,7 +160,7 @@ void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi,
         for (int m = 0; m < GS_MODES; m++) {
             double re = w0 * t->re[idx(t, h0, m, i)] + w1 * t->re[idx(t, h1, m, i)];
             double im = w0 * t->im[idx(t, h0, m, i)] + w1 * t->im[idx(t, h1, m, i)];
-            acc[m][i & 3] += re * cph[i] - im * sph[i];   /* Re{(re + i im)(cos + i sin)} */
+            acc[m][i & 3] += re * cph[i] - im * sph[i]; /* Re{(re + i im)(cos + i sin)} */
         }
     }
     for (int m = 0; m < GS_MODES; m++) f[m] = (acc[m][0] + acc[m][1]) + (acc[m][2] + acc[m][3]);
@@ -215,8 +214,16 @@ static int find_index(const double *v, int n, double x)
  * Outside the grid the end value is held (documented in docs/model.md). */
 static void bracket(const double *g, int n, double x, int *i0, double *w)
 {
-    if (n == 1 || x <= g[0]) { *i0 = 0; *w = 0.0; return; }
-    if (x >= g[n - 1]) { *i0 = n - 2; *w = 1.0; return; }
+    if (n == 1 || x <= g[0]) {
+        *i0 = 0;
+        *w = 0.0;
+        return;
+    }
+    if (x >= g[n - 1]) {
+        *i0 = n - 2;
+        *w = 1.0;
+        return;
+    }
     int i = 0;
     while (i + 1 < n - 1 && g[i + 1] <= x) i++;
     *i0 = i;
@@ -225,9 +232,9 @@ static void bracket(const double *g, int n, double x, int *i0, double *w)
 
 typedef struct wamit_grid {
     int nw, nb;
-    double *omega;     /* ascending */
-    double *head;      /* ascending, deg, in [0, 360) */
-    double *re, *im;   /* [mode 0..3][iw][ib] in glidesim axes, dimensional */
+    double *omega;   /* ascending */
+    double *head;    /* ascending, deg, in [0, 360) */
+    double *re, *im; /* [mode 0..3][iw][ib] in glidesim axes, dimensional */
     unsigned char *have;
 } wamit_grid;
 
@@ -259,7 +266,8 @@ static int grid_fill(wamit_grid *g, const gs_rao_data *d, gs_error *err)
             int m = (int)(k / ((size_t)g->nw * (size_t)g->nb));
             return gs_error_set(err, GS_ERR_INPUT, d->path, 0, "sea.rao_file",
                                 "incomplete grid: mode %d lacks some period/heading pairs "
-                                "(need modes 1, 2, 3, 6 at every period and heading)", WAMIT_MODE[m]);
+                                "(need modes 1, 2, 3, 6 at every period and heading)",
+                                WAMIT_MODE[m]);
         }
     return 0;
 }
@@ -280,7 +288,7 @@ static void grid_eval(const wamit_grid *g, int m, double omega, double hw, doubl
     bracket(g->head, g->nb, hw, &ib, &wb);
     int iw1 = g->nw > 1 ? iw + 1 : iw, ib1 = g->nb > 1 ? ib + 1 : ib;
     const double *R = g->re + (size_t)m * g->nw * g->nb, *I = g->im + (size_t)m * g->nw * g->nb;
-#define AT(A, a, b) A[(size_t)(a) * g->nb + (size_t)(b)]
+#define AT(A, a, b) A[(size_t)(a)*g->nb + (size_t)(b)]
     *re = sign * ((1 - ww) * ((1 - wb) * AT(R, iw, ib) + wb * AT(R, iw, ib1)) +
                   ww * ((1 - wb) * AT(R, iw1, ib) + wb * AT(R, iw1, ib1)));
     *im = sign * ((1 - ww) * ((1 - wb) * AT(I, iw, ib) + wb * AT(I, iw, ib1)) +
@@ -288,8 +296,7 @@ static void grid_eval(const wamit_grid *g, int m, double omega, double hw, doubl
 #undef AT
 }
 
-int gs_rao_table_make_wamit(gs_rao_table *t, const gs_wave_field *wf, const gs_rao_data *d,
-                            gs_error *err)
+int gs_rao_table_make_wamit(gs_rao_table *t, const gs_wave_field *wf, const gs_rao_data *d, gs_error *err)
 {
     wamit_grid g = {0};
     double *tmp = malloc((size_t)(d->n > 0 ? d->n : 1) * sizeof *tmp);

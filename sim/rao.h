@@ -19,31 +19,30 @@ enum { GS_MODE_SURGE = 0, GS_MODE_SWAY, GS_MODE_HEAVE, GS_MODE_YAW, GS_MODES };
 
 typedef struct gs_rao_table {
     int n_comp;
-    int n_head;                 /* headings 0, d, 2d, ... (2 pi excluded) */
+    int n_head; /* headings 0, d, 2d, ... (2 pi excluded) */
     double d_head_rad;
-    double *re, *im;            /* a_i H: [head][mode][comp], scaled by the amplitude */
-    int one_direction;          /* every component travels the same way */
+    double *re, *im;   /* a_i H: [head][mode][comp], scaled by the amplitude */
+    int one_direction; /* every component travels the same way */
 } gs_rao_table;
 
 /* The built-in closed-form Froude-Krylov box (L x B x static draft) with the
  * long-wave diffraction correction (physics notes (b)); diffraction = 0
  * leaves pure Froude-Krylov. */
-int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_vehicle *v,
-                          int diffraction, gs_error *err);
+int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_vehicle *v, int diffraction,
+                          gs_error *err);
 /* From WAMIT .3 data (converted to z-down axes; see rao_data.h). */
-int gs_rao_table_make_wamit(gs_rao_table *t, const gs_wave_field *wf, const gs_rao_data *d,
-                            gs_error *err);
+int gs_rao_table_make_wamit(gs_rao_table *t, const gs_wave_field *wf, const gs_rao_data *d, gs_error *err);
 void gs_rao_table_free(gs_rao_table *t);
 
 /* The closed-form box transfer functions at one frequency and heading (the
  * test and the table builder share it). h[m] = re + i im. */
-void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction,
-                double re[GS_MODES], double im[GS_MODES]);
+void gs_rao_box(double omega, double beta, const gs_vehicle *v, int diffraction, double re[GS_MODES],
+                double im[GS_MODES]);
 
 /* Forces (body axes) for float heading psi, given cos/sin of the phases at
  * the float. */
-void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi_rad,
-                   const double *cos_phi, const double *sin_phi, double f[GS_MODES]);
+void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi_rad, const double *cos_phi,
+                   const double *sin_phi, double f[GS_MODES]);
 
 /* Table row access for fused sums (float_waves.c): the rows bracketing a
  * relative heading, and pointers to one row's a_i H values. */

@@ -9,12 +9,12 @@
 #include "error.h"
 
 typedef struct gs_rao_data {
-    int n;                 /* records */
+    int n; /* records */
     double *period_s;
-    double *heading_deg;   /* WAMIT BETA */
-    int *mode;             /* 1..6 */
-    double *re, *im;       /* nondimensional: force / (rho g A L^m) */
-    double ulen_m;         /* WAMIT length scale; 1 unless told */
+    double *heading_deg; /* WAMIT BETA */
+    int *mode;           /* 1..6 */
+    double *re, *im;     /* nondimensional: force / (rho g A L^m) */
+    double ulen_m;       /* WAMIT length scale; 1 unless told */
     char path[512];
 } gs_rao_data;
 

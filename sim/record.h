@@ -17,13 +17,13 @@ typedef struct gs_sample {
     double t_s;
     gs_body_state sf, sg;
     double rudder_rad;
-    double foil_pitch_rad;        /* foil chord angle to the glider x axis, nose up + */
-    double foil_aoa_rad;          /* angle of attack of the foils */
-    double tension_n;             /* umbilical tension, 0 when slack */
-    double wave_elevation_sf_m;   /* sea surface at the float's position */
-    double wave_elevation_ref_m;  /* sea surface at the origin (realised Hs) */
-    double foil_thrust_n;         /* surge force of the foils on the SG */
-    double heading_target_rad;    /* NaN without heading control */
+    double foil_pitch_rad;       /* foil chord angle to the glider x axis, nose up + */
+    double foil_aoa_rad;         /* angle of attack of the foils */
+    double tension_n;            /* umbilical tension, 0 when slack */
+    double wave_elevation_sf_m;  /* sea surface at the float's position */
+    double wave_elevation_ref_m; /* sea surface at the origin (realised Hs) */
+    double foil_thrust_n;        /* surge force of the foils on the SG */
+    double heading_target_rad;   /* NaN without heading control */
 } gs_sample;
 
 /* Accumulated every RK4 step / control update by the driver. */
@@ -33,7 +33,7 @@ typedef struct gs_step_stats {
     double tension_sum_n;
     double tension_max_n;
     long control_updates;
-    double rudder_abs_change_sum_rad;  /* sum |delta_k - delta_k-1| */
+    double rudder_abs_change_sum_rad; /* sum |delta_k - delta_k-1| */
 } gs_step_stats;
 
 typedef struct gs_record {
@@ -44,8 +44,7 @@ typedef struct gs_record {
 
 void gs_record_init(gs_record *r);
 void gs_record_free(gs_record *r);
-int gs_record_push(gs_record *r, const gs_sample *s);   /* -1 on out of memory */
-
+int gs_record_push(gs_record *r, const gs_sample *s); /* -1 on out of memory */
 
 /* Linear interpolation between two samples at time t (headings along the
  * short way round). For the renderer's frame times between output samples. */

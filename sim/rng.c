@@ -27,8 +27,8 @@ void gs_rng_seed(gs_rng *rng, uint64_t seed, uint64_t stream)
 
 double gs_rng_uniform(gs_rng *rng)
 {
-    uint64_t hi = gs_rng_u32(rng) >> 5;   /* 27 bits */
-    uint64_t lo = gs_rng_u32(rng) >> 6;   /* 26 bits */
+    uint64_t hi = gs_rng_u32(rng) >> 5; /* 27 bits */
+    uint64_t lo = gs_rng_u32(rng) >> 6; /* 26 bits */
     return (double)((hi << 26) | lo) * 0x1p-53;
 }
 
@@ -38,7 +38,6 @@ double gs_rng_normal(gs_rng *rng)
         double x = 2.0 * gs_rng_uniform(rng) - 1.0;
         double y = 2.0 * gs_rng_uniform(rng) - 1.0;
         double s = x * x + y * y;
-        if (s > 0.0 && s < 1.0)
-            return x * sqrt(-2.0 * gs_log(s) / s); /* sqrt is exactly rounded */
+        if (s > 0.0 && s < 1.0) return x * sqrt(-2.0 * gs_log(s) / s); /* sqrt is exactly rounded */
     }
 }

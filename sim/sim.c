@@ -22,10 +22,7 @@ struct gs_sim {
     double prev_rudder_rad;
 };
 
-static int vehicle_is_zero(const gs_vehicle *v)
-{
-    return v->sf.body.mass_kg == 0.0 && v->sg.body.mass_kg == 0.0;
-}
+static int vehicle_is_zero(const gs_vehicle *v) { return v->sf.body.mass_kg == 0.0 && v->sg.body.mass_kg == 0.0; }
 
 /* The stiffest mode is the umbilical's axial spring between the two bodies:
  * omega = sqrt(k (1/m1 + 1/m2)) with each body's mass plus added mass along
@@ -61,7 +58,8 @@ gs_sim_desc gs_sim_desc_resolve(const gs_sim_desc *in)
 int gs_sim_desc_check(const gs_sim_desc *d, gs_error *err)
 {
     if (!isfinite(d->duration_s) || d->duration_s <= 0.0 || d->duration_s > 1e6)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.duration_s", "must be in (0, 1e6] s, got %.10g", d->duration_s);
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.duration_s", "must be in (0, 1e6] s, got %.10g",
+                            d->duration_s);
     if (!isfinite(d->dt_s) || d->dt_s <= 0.0 || d->dt_s > 0.1)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.dt_s", "must be in (0, 0.1] s, got %.10g", d->dt_s);
     double k = d->output_period_s / d->dt_s;
@@ -153,8 +151,8 @@ static int check_state(const gs_sim *s, gs_error *err)
                                 "simulation diverged at t = %.2f s: %s is %g", t, STATE_NAMES[i], v);
         if (fabs(v) > LIMIT[i % 8])
             return gs_error_set(err, GS_ERR_DIVERGED, NULL, 0, STATE_NAMES[i],
-                                "simulation diverged at t = %.2f s: |%s| = %g exceeds %g (try a smaller sim.dt_s)",
-                                t, STATE_NAMES[i], v, LIMIT[i % 8]);
+                                "simulation diverged at t = %.2f s: |%s| = %g exceeds %g (try a smaller sim.dt_s)", t,
+                                STATE_NAMES[i], v, LIMIT[i % 8]);
     }
     return 0;
 }
@@ -197,7 +195,7 @@ void gs_sim_sample(const gs_sim *s, gs_sample *o)
     double t = gs_sim_time(s);
     double dydt[GS_STATE_DIM];
     gs_model_diag diag;
-    gs_model *m = (gs_model *)&s->model;   /* the rhs only writes scratch arrays */
+    gs_model *m = (gs_model *)&s->model; /* the rhs only writes scratch arrays */
     double saved = m->rudder_rad;
     m->rudder_rad = s->ctl.rudder_rad;
     gs_model_rhs(m, t, s->y, dydt, &diag);

@@ -17,17 +17,17 @@
 #include "wave_field.h"
 
 typedef enum gs_drift_mode {
-    GS_DRIFT_NEWMAN = 0,        /* mean + slowly varying (Newman's approximation) */
-    GS_DRIFT_MEAN,              /* mean drift only */
+    GS_DRIFT_NEWMAN = 0, /* mean + slowly varying (Newman's approximation) */
+    GS_DRIFT_MEAN,       /* mean drift only */
     GS_DRIFT_OFF
 } gs_drift_mode;
 
 typedef struct gs_wave_loads_desc {
-    int first_order_off;        /* 1: no first-order wave forces */
+    int first_order_off; /* 1: no first-order wave forces */
     gs_drift_mode drift;
-    int diffraction_off;        /* 1: pure Froude-Krylov (no long-wave diffraction term) */
-    const gs_rao_data *rao;     /* NULL: built-in Froude-Krylov box */
-    int foil_orbital_velocity;  /* 1: foils see the wave orbital velocity at the SG */
+    int diffraction_off;       /* 1: pure Froude-Krylov (no long-wave diffraction term) */
+    const gs_rao_data *rao;    /* NULL: built-in Froude-Krylov box */
+    int foil_orbital_velocity; /* 1: foils see the wave orbital velocity at the SG */
 } gs_wave_loads_desc;
 
 typedef struct gs_sim_desc {

@@ -6,10 +6,7 @@
 #include "detmath.h"
 
 /* omega_p T1 = (4 * 944 / 5)^(1/4): where dS/domega = 0 for gamma = 1. */
-double gs_jonswap_t1_s(double omega_peak_rad_s)
-{
-    return gs_pow(4.0 * 944.0 / 5.0, 0.25) / omega_peak_rad_s;
-}
+double gs_jonswap_t1_s(double omega_peak_rad_s) { return gs_pow(4.0 * 944.0 / 5.0, 0.25) / omega_peak_rad_s; }
 
 double gs_jonswap_density(double omega, double hs_m, double omega_peak, double gamma)
 {

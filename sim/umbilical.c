@@ -8,9 +8,9 @@ int gs_umbilical_make(gs_umbilical *u, const gs_umbilical_params *p, gs_error *e
     memset(u, 0, sizeof *u);
     u->params = *p;
     switch (p->model) {
-    case GS_UMBILICAL_SPRING:
-        u->forces = gs_umbilical_spring_forces;
-        return 0;
+        case GS_UMBILICAL_SPRING:
+            u->forces = gs_umbilical_spring_forces;
+            return 0;
     }
     return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "vehicle.umbilical.model", "unknown umbilical model %d",
                         (int)p->model);

@@ -10,15 +10,15 @@
 #include "vehicle.h"
 
 typedef struct gs_umbilical_forces {
-    double f_sf_ned[3];    /* force on the float, N */
-    double f_sg_ned[3];    /* force on the glider, N */
-    double n_sf_nm;        /* torsional yaw moment on the float */
-    double n_sg_nm;        /* ... on the glider */
-    double tension_n;      /* >= 0; 0 when slack */
+    double f_sf_ned[3]; /* force on the float, N */
+    double f_sg_ned[3]; /* force on the glider, N */
+    double n_sf_nm;     /* torsional yaw moment on the float */
+    double n_sg_nm;     /* ... on the glider */
+    double tension_n;   /* >= 0; 0 when slack */
 } gs_umbilical_forces;
 
-typedef void (*gs_umbilical_forces_fn)(const gs_umbilical_params *p, const gs_body_state *sf,
-                                       const gs_body_state *sg, gs_umbilical_forces *out);
+typedef void (*gs_umbilical_forces_fn)(const gs_umbilical_params *p, const gs_body_state *sf, const gs_body_state *sg,
+                                       gs_umbilical_forces *out);
 
 typedef struct gs_umbilical {
     gs_umbilical_params params;
@@ -33,7 +33,7 @@ void gs_umbilical_eval(const gs_umbilical *u, const gs_body_state *sf, const gs_
  * between the two centres, along the cable, and yaw moments
  * +F_t l_F sin(psi_G - psi_F) on the float, -F_t l_G sin(psi_G - psi_F) on
  * the glider. The cable's wet weight (per metre) hangs on the glider. */
-void gs_umbilical_spring_forces(const gs_umbilical_params *p, const gs_body_state *sf,
-                                const gs_body_state *sg, gs_umbilical_forces *out);
+void gs_umbilical_spring_forces(const gs_umbilical_params *p, const gs_body_state *sf, const gs_body_state *sg,
+                                gs_umbilical_forces *out);
 
 #endif

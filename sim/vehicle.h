@@ -11,50 +11,50 @@
 typedef struct gs_body_params {
     double mass_kg;
     double izz_kg_m2;
-    double added_mass_surge_kg;      /* -X_udot */
-    double added_mass_sway_kg;       /* -Y_vdot */
-    double added_mass_heave_kg;      /* -Z_wdot */
-    double added_inertia_yaw_kg_m2;  /* -N_rdot */
-    double drag_surge_kg_m;          /* X_u|u| */
-    double drag_sway_kg_m;           /* Y_v|v| */
-    double drag_heave_kg_m;          /* Z_w|w| */
-    double drag_yaw_kg_m2;           /* N_r|r|, kg m^2 / rad^2 */
+    double added_mass_surge_kg;     /* -X_udot */
+    double added_mass_sway_kg;      /* -Y_vdot */
+    double added_mass_heave_kg;     /* -Z_wdot */
+    double added_inertia_yaw_kg_m2; /* -N_rdot */
+    double drag_surge_kg_m;         /* X_u|u| */
+    double drag_sway_kg_m;          /* Y_v|v| */
+    double drag_heave_kg_m;         /* Z_w|w| */
+    double drag_yaw_kg_m2;          /* N_r|r|, kg m^2 / rad^2 */
     double length_m;
     double beam_m;
 } gs_body_params;
 
 typedef struct gs_float_params {
     gs_body_params body;
-    double waterplane_area_m2;       /* A_wp */
-    double hull_depth_m;             /* T_F of Table 2 (hull depth, not draft) */
-    double heave_damping_n_s_m;      /* linear heave damping; paper: 0 */
+    double waterplane_area_m2;  /* A_wp */
+    double hull_depth_m;        /* T_F of Table 2 (hull depth, not draft) */
+    double heave_damping_n_s_m; /* linear heave damping; paper: 0 */
 } gs_float_params;
 
 typedef struct gs_glider_params {
     gs_body_params body;
-    double wet_weight_n;             /* W-bar, 239 N */
-    int foil_count;                  /* 12 (six pairs) */
-    double foil_area_m2;             /* per foil */
-    double foil_stop_rad;            /* mechanical stop, +/- from the glider x axis */
-    gs_polar foil_polar;             /* NACA0012, Sheldahl & Klimas */
+    double wet_weight_n;  /* W-bar, 239 N */
+    int foil_count;       /* 12 (six pairs) */
+    double foil_area_m2;  /* per foil */
+    double foil_stop_rad; /* mechanical stop, +/- from the glider x axis */
+    gs_polar foil_polar;  /* NACA0012, Sheldahl & Klimas */
     double rudder_area_m2;
-    double rudder_arm_m;             /* l_g */
-    double rudder_lift_slope_per_rad;/* CL = slope * delta (no stall; docs/model.md) */
-    double rudder_cd0;               /* CD = cd0 + k * CL^2 */
+    double rudder_arm_m;              /* l_g */
+    double rudder_lift_slope_per_rad; /* CL = slope * delta (no stall; docs/model.md) */
+    double rudder_cd0;                /* CD = cd0 + k * CL^2 */
     double rudder_cd_k;
 } gs_glider_params;
 
 typedef enum gs_umbilical_model {
-    GS_UMBILICAL_SPRING = 0          /* the paper's tension-only spring */
+    GS_UMBILICAL_SPRING = 0 /* the paper's tension-only spring */
 } gs_umbilical_model;
 
 typedef struct gs_umbilical_params {
     gs_umbilical_model model;
-    double stiffness_n_m;            /* k */
-    double length_m;                 /* l_um */
-    double arm_sf_m;                 /* l_F, torsion lever on the SF */
-    double arm_sg_m;                 /* l_G, torsion lever on the SG */
-    double wet_weight_n_m;           /* cable wet weight per metre, hung on the SG */
+    double stiffness_n_m;  /* k */
+    double length_m;       /* l_um */
+    double arm_sf_m;       /* l_F, torsion lever on the SF */
+    double arm_sg_m;       /* l_G, torsion lever on the SG */
+    double wet_weight_n_m; /* cable wet weight per metre, hung on the SG */
 } gs_umbilical_params;
 
 typedef struct gs_vehicle {

@@ -23,8 +23,7 @@ enum { STREAM_FREQ = 1, STREAM_PHASE = 2, STREAM_DIR = 3 };
 gs_sea_desc gs_sea_desc_resolve(const gs_sea_desc *d)
 {
     gs_sea_desc r = *d;
-    if (r.peak_frequency_rad_s == 0.0 && r.peak_period_s > 0.0)
-        r.peak_frequency_rad_s = 2.0 * GS_PI / r.peak_period_s;
+    if (r.peak_frequency_rad_s == 0.0 && r.peak_period_s > 0.0) r.peak_frequency_rad_s = 2.0 * GS_PI / r.peak_period_s;
     if (r.peak_frequency_rad_s == 0.0) r.peak_frequency_rad_s = 1.0;
     r.peak_period_s = 2.0 * GS_PI / r.peak_frequency_rad_s;
     if (r.gamma == 0.0) r.gamma = 3.3;
@@ -50,7 +49,8 @@ static int check_desc(const gs_sea_desc *d, gs_error *err)
     if (!isfinite(d->direction_rad))
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.direction_deg", "must be finite");
     if (!isfinite(d->spreading_s) || d->spreading_s < 0.0 || d->spreading_s > 1000.0)
-        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.spreading_s", "must be in [0, 1000], got %.10g", d->spreading_s);
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sea.spreading_s", "must be in [0, 1000], got %.10g",
+                            d->spreading_s);
     return 0;
 }
 
@@ -68,8 +68,7 @@ static double draw_spread(gs_rng *rng, double s)
 
 static int alloc_arrays(gs_wave_field *wf, int n)
 {
-    double **arrs[] = {&wf->amp_m, &wf->omega_rad_s, &wf->k_rad_m, &wf->dir_rad,
-                       &wf->kx, &wf->ky, &wf->phase_rad};
+    double **arrs[] = {&wf->amp_m, &wf->omega_rad_s, &wf->k_rad_m, &wf->dir_rad, &wf->kx, &wf->ky, &wf->phase_rad};
     for (size_t i = 0; i < sizeof arrs / sizeof arrs[0]; i++) {
         *arrs[i] = calloc((size_t)(n > 0 ? n : 1), sizeof(double));
         if (!*arrs[i]) return -1;
@@ -82,7 +81,7 @@ int gs_wave_field_make(gs_wave_field *wf, const gs_sea_desc *desc_in, uint64_t s
     memset(wf, 0, sizeof *wf);
     gs_sea_desc d = gs_sea_desc_resolve(desc_in);
     if (check_desc(&d, err)) return -1;
-    int n = d.hs_m > 0.0 ? d.components : 0;   /* calm water: no components */
+    int n = d.hs_m > 0.0 ? d.components : 0; /* calm water: no components */
     if (alloc_arrays(wf, n)) {
         gs_wave_field_free(wf);
         return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, "sea.components", "out of memory");
@@ -143,8 +142,7 @@ static double sum4(const double *x, int n)
     return (s0 + s1) + (s2 + s3);
 }
 
-static void chunk_phases(const gs_wave_field *wf, int i0, int m, double x, double y, double t,
-                         double *phi)
+static void chunk_phases(const gs_wave_field *wf, int i0, int m, double x, double y, double t, double *phi)
 {
     for (int j = 0; j < m; j++) {
         int i = i0 + j;
@@ -152,8 +150,7 @@ static void chunk_phases(const gs_wave_field *wf, int i0, int m, double x, doubl
     }
 }
 
-void gs_wave_field_phases(const gs_wave_field *wf, double x, double y, double t,
-                          double *cos_phi, double *sin_phi)
+void gs_wave_field_phases(const gs_wave_field *wf, double x, double y, double t, double *cos_phi, double *sin_phi)
 {
     double phi[CHUNK];
     for (int i0 = 0; i0 < wf->n; i0 += CHUNK) {
@@ -164,8 +161,7 @@ void gs_wave_field_phases(const gs_wave_field *wf, double x, double y, double t,
 }
 
 /* Elevation and slopes at one point; chunk sums are added in chunk order. */
-static void surface_point(const gs_wave_field *wf, double x, double y, double t,
-                          double *eta, double *dx, double *dy)
+static void surface_point(const gs_wave_field *wf, double x, double y, double t, double *eta, double *dx, double *dy)
 {
     double phi[CHUNK], s[CHUNK], c[CHUNK], term[CHUNK];
     double e = 0.0, gx = 0.0, gy = 0.0;
@@ -197,20 +193,17 @@ double gs_wave_field_elevation(const gs_wave_field *wf, double x, double y, doub
     return e;
 }
 
-void gs_wave_field_surface_batch(const gs_wave_field *wf, int npts, const double *x,
-                                 const double *y, double t, double *eta, double *deta_dx,
-                                 double *deta_dy)
+void gs_wave_field_surface_batch(const gs_wave_field *wf, int npts, const double *x, const double *y, double t,
+                                 double *eta, double *deta_dx, double *deta_dy)
 {
     for (int p = 0; p < npts; p++)
-        surface_point(wf, x[p], y[p], t, &eta[p], deta_dx ? &deta_dx[p] : NULL,
-                      deta_dy ? &deta_dy[p] : NULL);
+        surface_point(wf, x[p], y[p], t, &eta[p], deta_dx ? &deta_dx[p] : NULL, deta_dy ? &deta_dy[p] : NULL);
 }
 
-void gs_wave_field_kinematics(const gs_wave_field *wf, double x, double y, double z, double t,
-                              gs_wave_kinematics *out)
+void gs_wave_field_kinematics(const gs_wave_field *wf, double x, double y, double z, double t, gs_wave_kinematics *out)
 {
     double phi[CHUNK], s[CHUNK], c[CHUNK], decay[CHUNK], term[CHUNK];
-    double acc[7] = {0}; /* horizontal speed along k-hat split n/e, w, a_n, a_e, a_d, p */
+    double acc[7] = {0};  /* horizontal speed along k-hat split n/e, w, a_n, a_e, a_d, p */
     if (z < 0.0) z = 0.0; /* no stretching above the still-water level */
     for (int i0 = 0; i0 < wf->n; i0 += CHUNK) {
         int m = wf->n - i0 < CHUNK ? wf->n - i0 : CHUNK;

@@ -31,13 +31,13 @@ typedef struct gs_wave_field {
     double hs_target_m;
     double omega_peak_rad_s;
     double gamma;
-    double d_omega_rad_s;        /* bin width */
-    double *amp_m;               /* a_i = sqrt(2 S(omega_i) d_omega) (x spreading weight) */
+    double d_omega_rad_s; /* bin width */
+    double *amp_m;        /* a_i = sqrt(2 S(omega_i) d_omega) (x spreading weight) */
     double *omega_rad_s;
-    double *k_rad_m;             /* omega^2 / g */
-    double *dir_rad;             /* travel direction of each component */
-    double *kx, *ky;             /* k cos(dir), k sin(dir) */
-    double *phase_rad;           /* eps_i, uniform on [0, 2 pi) */
+    double *k_rad_m;   /* omega^2 / g */
+    double *dir_rad;   /* travel direction of each component */
+    double *kx, *ky;   /* k cos(dir), k sin(dir) */
+    double *phase_rad; /* eps_i, uniform on [0, 2 pi) */
 } gs_wave_field;
 
 /* Fills defaults in desc (zero fields), validates, and builds the field.
@@ -53,9 +53,8 @@ double gs_wave_field_elevation(const gs_wave_field *wf, double x_m, double y_m, 
 /* The surface at many points: elevation and, if the pointers are non-NULL,
  * its slopes d(eta)/dx and d(eta)/dy (for normals). Bit-identical to calling
  * gs_wave_field_elevation point by point. For the renderer's mesh. */
-void gs_wave_field_surface_batch(const gs_wave_field *wf, int npts, const double *x_m,
-                                 const double *y_m, double t_s, double *eta_m,
-                                 double *deta_dx, double *deta_dy);
+void gs_wave_field_surface_batch(const gs_wave_field *wf, int npts, const double *x_m, const double *y_m, double t_s,
+                                 double *eta_m, double *deta_dx, double *deta_dy);
 
 /* Orbital velocity and acceleration (NED, m/s, m/s^2) and dynamic pressure
  * (Pa) at a point z_m below the still-water level (z >= 0; linear theory with
@@ -65,13 +64,13 @@ typedef struct gs_wave_kinematics {
     double acc_m_s2[3];
     double pressure_pa;
 } gs_wave_kinematics;
-void gs_wave_field_kinematics(const gs_wave_field *wf, double x_m, double y_m, double z_m,
-                              double t_s, gs_wave_kinematics *out);
+void gs_wave_field_kinematics(const gs_wave_field *wf, double x_m, double y_m, double z_m, double t_s,
+                              gs_wave_kinematics *out);
 
 /* Phases phi_i at a point, and their cosines/sines: the building block the
  * force sums use (scratch arrays of length wf->n). */
-void gs_wave_field_phases(const gs_wave_field *wf, double x_m, double y_m, double t_s,
-                          double *cos_phi, double *sin_phi);
+void gs_wave_field_phases(const gs_wave_field *wf, double x_m, double y_m, double t_s, double *cos_phi,
+                          double *sin_phi);
 
 /* Spectral moment m_j = sum a_i^2/2 * omega_i^j of the discretised sea. */
 double gs_wave_field_moment(const gs_wave_field *wf, int j);

@@ -73,8 +73,7 @@ static void fill_dphi(gs_wave_phasor *p, const gs_wave_field *wf, double x, doub
     for (int i = 0; i < wf->n; i++) p->dphi[i] = wf->omega_rad_s[i] * dt - wf->kx[i] * dx - wf->ky[i] * dy;
 }
 
-void gs_wave_phasor_eval(gs_wave_phasor *p, const gs_wave_field *wf, double x, double y, double t,
-                         double *c, double *s)
+void gs_wave_phasor_eval(gs_wave_phasor *p, const gs_wave_field *wf, double x, double y, double t, double *c, double *s)
 {
     if (!near_reference(p, x, y, t)) {
         gs_wave_field_phases(wf, x, y, t, c, s);

@@ -11,13 +11,13 @@
 
 #include "wave_field.h"
 
-#define GS_PHASOR_REFRESH 256
+#define GS_PHASOR_REFRESH   256
 #define GS_PHASOR_MAX_ANGLE 0.05
 
 typedef struct gs_wave_phasor {
     int n;
-    double *c0, *s0;          /* cos, sin of phi_i at the reference */
-    double *dphi;             /* scratch */
+    double *c0, *s0; /* cos, sin of phi_i at the reference */
+    double *dphi;    /* scratch */
     double x0, y0, t0;
     int valid;
     long moves;
@@ -29,7 +29,7 @@ void gs_wave_phasor_free(gs_wave_phasor *p);
 /* Moves the reference to (x, y, t). */
 void gs_wave_phasor_move(gs_wave_phasor *p, const gs_wave_field *wf, double x, double y, double t);
 /* cos/sin of phi_i at (x, y, t); uses dphi as scratch, hence not const. */
-void gs_wave_phasor_eval(gs_wave_phasor *p, const gs_wave_field *wf, double x, double y, double t,
-                         double *cos_phi, double *sin_phi);
+void gs_wave_phasor_eval(gs_wave_phasor *p, const gs_wave_field *wf, double x, double y, double t, double *cos_phi,
+                         double *sin_phi);
 
 #endif

@@ -20,8 +20,7 @@
 
 void cli_expect_status(const cli_result *r, int status)
 {
-    if (r->status != status)
-        fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
+    if (r->status != status) fail_msg("exit status %d, expected %d; stderr:\n%s", r->status, status, r->err);
 }
 
 char *cli_read_file(const char *path, size_t *len)

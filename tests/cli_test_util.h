@@ -6,8 +6,8 @@
 #include <stddef.h>
 
 typedef struct cli_result {
-    int status;          /* exit status, or -1 if it did not exit normally */
-    char *out, *err;     /* captured stdout / stderr (malloc'd, NUL-terminated) */
+    int status;      /* exit status, or -1 if it did not exit normally */
+    char *out, *err; /* captured stdout / stderr (malloc'd, NUL-terminated) */
 } cli_result;
 
 /* Runs $GLIDESIM with args (NULL-terminated), in the folder cwd (NULL: the
@@ -17,10 +17,10 @@ void cli_result_free(cli_result *r);
 
 /* The timeseries.csv header, written out here and not taken from
  * app/output_csv.c: it is the interface the tests hold the program to. */
-#define CLI_CSV_HEADER                                                                            \
-    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"     \
-    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"         \
-    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"                                     \
+#define CLI_CSV_HEADER                                                                                                 \
+    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"                         \
+    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"                             \
+    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"                                                         \
     "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg"
 
 /* Fails the current cmocka test, showing stderr, unless the exit status is status. */

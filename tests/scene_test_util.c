@@ -45,8 +45,7 @@ const char *scene_test_dir_real(void)
     return real;
 }
 
-int scene_test_load(gs_scene *sc, const char *name, const char *text, const char *const *sets, int nsets,
-                    gs_error *err)
+int scene_test_load(gs_scene *sc, const char *name, const char *text, const char *const *sets, int nsets, gs_error *err)
 {
     const char *path = scene_test_write(name, text);
     memset(err, 0, sizeof *err);

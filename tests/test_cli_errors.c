@@ -14,7 +14,6 @@
 
 #include "cli_test_util.h"
 
-
 static void expect_stderr(const cli_result *r, const char *text)
 {
     if (!strstr(r->err, text)) fail_msg("stderr lacks '%s':\n%s", text, r->err);
@@ -86,9 +85,12 @@ static void test_divergence_writes_nothing(void **state)
     /* Foils a thousand times too much area make the glider's heave damping a
      * mode far too stiff for the 0.01 s step (the cable's own mode is checked
      * before the run; see test_too_long_step_is_refused). */
-    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=5",
-                          "--set", "vehicle.glider.foil_area_m2=10", "--set", "vehicle.glider.foil_count=100",
-                          "-o", dir, "-q", NULL};
+    const char *args[] = {"run",   "scenes/paper/turning_B.yaml",
+                          "--set", "sim.duration_s=5",
+                          "--set", "vehicle.glider.foil_area_m2=10",
+                          "--set", "vehicle.glider.foil_count=100",
+                          "-o",    dir,
+                          "-q",    NULL};
     cli_result r = cli_run(NULL, args);
     cli_expect_status(&r, 1);
     expect_stderr(&r, "diverged");
@@ -132,8 +134,10 @@ static void test_too_long_step_is_refused(void **state)
 static void test_unwritable_output_is_bad_input(void **state)
 {
     (void)state;
-    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "-o", "/proc/glidesim_no_such/out",
-                          "--set", "sim.duration_s=1", "--quiet", NULL};
+    const char *args[] = {"run",     "scenes/paper/turning_B.yaml",
+                          "-o",      "/proc/glidesim_no_such/out",
+                          "--set",   "sim.duration_s=1",
+                          "--quiet", NULL};
     cli_result r = cli_run(NULL, args);
     assert_int_equal(r.status, 2);
     assert_non_null(strstr(r.err, "/proc/glidesim_no_such"));
@@ -174,10 +178,8 @@ static void test_version_and_help(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_bad_scene_creates_nothing),
-        cmocka_unit_test(test_divergence_writes_nothing),
-        cmocka_unit_test(test_too_long_step_is_refused),
-        cmocka_unit_test(test_unwritable_output_is_bad_input),
+        cmocka_unit_test(test_bad_scene_creates_nothing), cmocka_unit_test(test_divergence_writes_nothing),
+        cmocka_unit_test(test_too_long_step_is_refused),  cmocka_unit_test(test_unwritable_output_is_bad_input),
         cmocka_unit_test(test_version_and_help),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -17,7 +17,6 @@
 
 #include "cli_test_util.h"
 
-
 static char *read_in(const char *dir, const char *name, size_t *len)
 {
     char path[1200];
@@ -31,8 +30,8 @@ static char *read_in(const char *dir, const char *name, size_t *len)
  * one more --set if extra_set is not NULL. */
 static cli_result run_short(const char *dir, const char *duration, const char *extra_set)
 {
-    const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", duration, "-o", dir, "--quiet",
-                          extra_set ? "--set" : NULL, extra_set, NULL};
+    const char *args[] = {"run",     "scenes/paper/turning_B.yaml", "--set",   duration, "-o", dir,
+                          "--quiet", extra_set ? "--set" : NULL,    extra_set, NULL};
     return cli_run(NULL, args);
 }
 
@@ -51,9 +50,9 @@ static void test_run_short_scene(void **state)
     cli_fresh_dir("short", dir, sizeof dir);
     cli_result r = run_short(dir, "sim.duration_s=20", NULL);
     cli_expect_status(&r, 0);
-    assert_string_equal(r.err, "");          /* --quiet */
+    assert_string_equal(r.err, ""); /* --quiet */
     cli_result_free(&r);
-    assert_int_equal(cli_dir_count(dir), 2);  /* no temporary files left behind */
+    assert_int_equal(cli_dir_count(dir), 2); /* no temporary files left behind */
 
     char *csv = read_in(dir, "timeseries.csv", NULL);
     size_t hlen = strlen(CLI_CSV_HEADER);

@@ -33,8 +33,8 @@ static const gs_cli_desc DESC = {.command = "test", .summary = "a test command",
 static void test_parse_ok(void **state)
 {
     (void)state;
-    char *argv[] = {"test", "--set", "a.b=1", "scene.yaml", "-o", "dir", "--set=c.d=[1, 2]", "-q",
-                    "--frames", "12", "--flag", "--set", "e=-3"};
+    char *argv[] = {"test", "--set",    "a.b=1", "scene.yaml", "-o",    "dir", "--set=c.d=[1, 2]",
+                    "-q",   "--frames", "12",    "--flag",     "--set", "e=-3"};
     gs_cli cli;
     frames_value = NULL;
     flag_value = 0;
@@ -44,7 +44,7 @@ static void test_parse_ok(void **state)
     assert_int_equal(cli.nsets, 3);
     assert_string_equal(cli.sets[0], "a.b=1");
     assert_string_equal(cli.sets[1], "c.d=[1, 2]");
-    assert_string_equal(cli.sets[2], "e=-3");     /* a value starting with '-' is still a value */
+    assert_string_equal(cli.sets[2], "e=-3"); /* a value starting with '-' is still a value */
     assert_int_equal(cli.quiet, 1);
     assert_string_equal(frames_value, "12");
     assert_int_equal(flag_value, 1);
@@ -118,13 +118,13 @@ static void test_atomic_file(void **state)
 
     snprintf(path, sizeof path, "%s/deep/er", dir);
     assert_int_equal(gs_make_dirs(path, &err), 0);
-    assert_int_equal(gs_make_dirs(path, &err), 0);      /* exists already: fine */
+    assert_int_equal(gs_make_dirs(path, &err), 0); /* exists already: fine */
     snprintf(path, sizeof path, "%s/deep/er/out.txt", dir);
 
     gs_atomic_file af;
     assert_int_equal(gs_atomic_open(&af, path, &err), 0);
     fputs("hello\n", af.f);
-    assert_false(exists(path));                          /* not there until committed */
+    assert_false(exists(path)); /* not there until committed */
     assert_true(exists(af.tmp_path));
     assert_int_equal(gs_atomic_commit(&af, &err), 0);
     FILE *f = fopen(path, "rb");
@@ -140,7 +140,7 @@ static void test_atomic_file(void **state)
     snprintf(tmp, sizeof tmp, "%s", af.tmp_path);
     fputs("half-written", af.f);
     gs_atomic_abort(&af);
-    gs_atomic_abort(&af);                                /* twice is harmless */
+    gs_atomic_abort(&af); /* twice is harmless */
     assert_false(exists(tmp));
     f = fopen(path, "rb");
     assert_non_null(fgets(line, sizeof line, f));
@@ -158,15 +158,15 @@ static void test_csv_rows(void **state)
     gs_sample s[2];
     memset(s, 0, sizeof s);
     s[0].t_s = 0;
-    s[0].sf.heading_rad = GS_PI / 2;        /* 90 deg */
-    s[0].sf.r_rad_s = GS_PI / 180;          /* 1 deg/s */
+    s[0].sf.heading_rad = GS_PI / 2; /* 90 deg */
+    s[0].sf.r_rad_s = GS_PI / 180;   /* 1 deg/s */
     s[0].sg.down_m = 7.25;
-    s[0].rudder_rad = -GS_PI / 4;           /* -45 deg */
+    s[0].rudder_rad = -GS_PI / 4; /* -45 deg */
     s[0].tension_n = 239;
     s[0].heading_target_rad = NAN;
     s[1].t_s = 0.1;
-    s[1].sg.u_m_s = 1.0 / 3.0;              /* 9 significant digits */
-    s[1].heading_target_rad = -NAN;         /* sign bit set: still "nan" */
+    s[1].sg.u_m_s = 1.0 / 3.0;      /* 9 significant digits */
+    s[1].heading_target_rad = -NAN; /* sign bit set: still "nan" */
     s[1].foil_aoa_rad = GS_PI;
     gs_record rec = {.n = 2, .cap = 2, .samples = s};
     char buf[4096] = "";
@@ -185,15 +185,15 @@ static void test_progress_lines(void **state)
     (void)state;
     char buf[2048] = "";
     FILE *f = fmemopen(buf, sizeof buf - 1, "w");
-    gs_progress_desc d = {.label = "run x", .unit = "s", .total = 10, .stream = f, .force_plain = 1,
-                          .line_period_s = 1e-9};
+    gs_progress_desc d = {
+        .label = "run x", .unit = "s", .total = 10, .stream = f, .force_plain = 1, .line_period_s = 1e-9};
     gs_progress p = gs_progress_make(&d);
     gs_progress_update(&p, 5);
     gs_progress_finish(&p, 1);
     fclose(f);
     assert_non_null(strstr(buf, "run x: 5/10 s (50%)"));
     assert_non_null(strstr(buf, "run x: done, 10 s in "));
-    assert_null(strchr(buf, '\r'));          /* plain mode: no bar redraws */
+    assert_null(strchr(buf, '\r')); /* plain mode: no bar redraws */
 
     char quiet_buf[256] = "";
     f = fmemopen(quiet_buf, sizeof quiet_buf - 1, "w");
@@ -218,11 +218,8 @@ static void test_progress_lines(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_parse_ok),
-        cmocka_unit_test(test_parse_errors),
-        cmocka_unit_test(test_atomic_file),
-        cmocka_unit_test(test_csv_rows),
-        cmocka_unit_test(test_progress_lines),
+        cmocka_unit_test(test_parse_ok), cmocka_unit_test(test_parse_errors),   cmocka_unit_test(test_atomic_file),
+        cmocka_unit_test(test_csv_rows), cmocka_unit_test(test_progress_lines),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -24,8 +24,8 @@ static void test_schedule(void **state)
 static void test_pid_limits_and_direction(void **state)
 {
     (void)state;
-    gs_control_desc in = {.mode = GS_CONTROL_HEADING_PID, .heading_target_rad = 20 * GS_DEG,
-                          .kp = 10.0, .ki = 1.0, .kd = 0.0};
+    gs_control_desc in = {
+        .mode = GS_CONTROL_HEADING_PID, .heading_target_rad = 20 * GS_DEG, .kp = 10.0, .ki = 1.0, .kd = 0.0};
     gs_control_desc d = gs_control_desc_resolve(&in, 0.01);
     assert_int_equal(gs_control_desc_check(&d, NULL), 0);
     gs_controller c;
@@ -37,7 +37,7 @@ static void test_pid_limits_and_direction(void **state)
         assert_true(fabs(r) <= d.rudder_max_rad + 1e-12);
         prev = r;
     }
-    assert_true(fabs(prev - d.rudder_max_rad) < 1e-12);   /* saturated toward the target */
+    assert_true(fabs(prev - d.rudder_max_rad) < 1e-12); /* saturated toward the target */
     assert_true(c.integral * d.ki <= d.rudder_max_rad + 1e-12);
     /* target 20 deg from heading 350 deg: turn right (positive), not 330 deg left */
     gs_controller_init(&c, &d);

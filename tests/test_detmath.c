@@ -118,10 +118,8 @@ static void test_rng_uniform_moments(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sincos_matches_libm),
-        cmocka_unit_test(test_exp_log_match_libm),
-        cmocka_unit_test(test_atan2_matches_libm),
-        cmocka_unit_test(test_batch_equals_scalar),
+        cmocka_unit_test(test_sincos_matches_libm), cmocka_unit_test(test_exp_log_match_libm),
+        cmocka_unit_test(test_atan2_matches_libm),  cmocka_unit_test(test_batch_equals_scalar),
         cmocka_unit_test(test_rng_uniform_moments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

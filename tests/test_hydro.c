@@ -25,7 +25,7 @@ static void test_polar_symmetry(void **state)
     double cl, cd;
     gs_polar_eval(p, 0.0, &cl, &cd);
     assert_true(cl == 0.0 && fabs(cd - 0.0103) < 1e-12);
-    gs_polar_eval(p, 5.5 * GS_DEG, &cl, &cd);   /* halfway between table rows */
+    gs_polar_eval(p, 5.5 * GS_DEG, &cl, &cd); /* halfway between table rows */
     assert_true(fabs(cl - 0.605) < 1e-12);
     gs_polar_eval(p, 2.0 * GS_PI + 4.0 * GS_DEG, &cl, &cd); /* wraps */
     assert_true(fabs(cl - 0.44) < 1e-9);
@@ -40,8 +40,8 @@ static void test_foil_thrust_both_strokes(void **state)
     gs_foil_forces(&v.sg, 0.2, -0.2, &up);
     gs_foil_forces(&v.sg, 0.2, 0.2, &down);
     assert_true(up.fx_n > 0.0 && down.fx_n > 0.0);
-    assert_true(fabs(up.fx_n - down.fx_n) < 1e-12);       /* mirror symmetric */
-    assert_true(up.fz_n > 0.0 && down.fz_n < 0.0);        /* resists heave */
+    assert_true(fabs(up.fx_n - down.fx_n) < 1e-12); /* mirror symmetric */
+    assert_true(up.fz_n > 0.0 && down.fz_n < 0.0);  /* resists heave */
     assert_true(up.pitch_rad > 0.0 && down.pitch_rad < 0.0);
     assert_true(fabs(up.pitch_rad - v.sg.foil_stop_rad) < 1e-12);
     assert_true(fabs(up.aoa_rad - (45.0 * GS_DEG - v.sg.foil_stop_rad)) < 1e-12);
@@ -56,9 +56,9 @@ static void test_rudder_signs(void **state)
     gs_vehicle v = gs_vehicle_paper();
     double tau[4] = {0};
     gs_rudder_add_forces(&v.sg, 0.3, 20.0 * GS_DEG, tau);
-    assert_true(tau[3] > 0.0);     /* positive rudder: heading increases */
-    assert_true(tau[1] < 0.0);     /* stern pushed to port */
-    assert_true(tau[0] < 0.0);     /* drag */
+    assert_true(tau[3] > 0.0); /* positive rudder: heading increases */
+    assert_true(tau[1] < 0.0); /* stern pushed to port */
+    assert_true(tau[0] < 0.0); /* drag */
     double tau2[4] = {0};
     gs_rudder_add_forces(&v.sg, 0.3, -20.0 * GS_DEG, tau2);
     assert_true(fabs(tau2[3] + tau[3]) < 1e-12 && fabs(tau2[1] + tau[1]) < 1e-12);

@@ -157,7 +157,8 @@ static void compare_fails_thin_line_and_writes_diff(void **state)
     (void)state;
     const char *diff = TMP "line-diff.png";
     remove(diff);
-    assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "line.png", "--diff", diff, NULL}), 1);
+    assert_int_equal(
+        run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "line.png", "--diff", diff, NULL}), 1);
     assert_non_null(strstr(out_text, "diff_pixels: 320 "));
     assert_non_null(strstr(out_text, "diff_box: x 0..319, y 120..120"));
     assert_non_null(strstr(out_text, "result: FAIL"));
@@ -166,8 +167,12 @@ static void compare_fails_thin_line_and_writes_diff(void **state)
     assert_int_equal(d.width, 320);
     assert_int_equal(d.height, 180);
     gs_image_free(&d);
-    assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "line.png", "--max-diff-pixels", "320", NULL}), 0);
-    assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "line.png", "--max-diff-ratio=0.0056", NULL}), 0);
+    assert_int_equal(
+        run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "line.png", "--max-diff-pixels", "320", NULL}),
+        0);
+    assert_int_equal(
+        run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "line.png", "--max-diff-ratio=0.0056", NULL}),
+        0);
     assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", "--json", TMP "a.png", TMP "line.png", NULL}), 1);
     assert_non_null(strstr(out_text, "\"diff_pixels\": 320,"));
     assert_non_null(strstr(out_text, "\"pass\": false"));
@@ -179,7 +184,8 @@ static void compare_threshold_zero_counts_any_change(void **state)
     (void)state;
     assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "blue3.png", NULL}), 0);
     assert_non_null(strstr(out_text, "identical: no"));
-    assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "blue3.png", "--threshold", "0", NULL}), 1);
+    assert_int_equal(
+        run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "blue3.png", "--threshold", "0", NULL}), 1);
 }
 
 /* Bad input: exit 2, a message naming the problem, no diff file. */
@@ -188,13 +194,16 @@ static void compare_refuses_bad_input(void **state)
     (void)state;
     const char *diff = TMP "bad-diff.png";
     remove(diff);
-    assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "tall.png", "--diff", diff, NULL}), 2);
+    assert_int_equal(
+        run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "tall.png", "--diff", diff, NULL}), 2);
     assert_non_null(strstr(err_text, "sizes differ"));
     assert_non_null(strstr(err_text, "320x200"));
     assert_false(exists(diff));
-    assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "missing.png", "--diff", diff, NULL}), 2);
+    assert_int_equal(
+        run(gs_cmd_compare, (const char *[]){"compare", TMP "a.png", TMP "missing.png", "--diff", diff, NULL}), 2);
     assert_non_null(strstr(err_text, TMP "missing.png"));
-    assert_int_equal(run(gs_cmd_compare, (const char *[]){"compare", TMP "text.png", TMP "a.png", "--diff", diff, NULL}), 2);
+    assert_int_equal(
+        run(gs_cmd_compare, (const char *[]){"compare", TMP "text.png", TMP "a.png", "--diff", diff, NULL}), 2);
     assert_non_null(strstr(err_text, "not a PNG"));
     assert_false(exists(diff));
     const char *bad[][8] = {

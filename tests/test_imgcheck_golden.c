@@ -62,8 +62,8 @@ static void unchanged_scenes_pass(void **state)
     assert_int_equal(rc, 0);
     for (int i = 0; i < NCASES; i++) assert_false(case_failed(CASES[i]));
     same_identity = strstr(output, "tolerant path") == NULL;
-    print_message("golden: %s path (renderer identity %s the baselines')\n",
-                  same_identity ? "exact-hash" : "tolerant", same_identity ? "matches" : "differs from");
+    print_message("golden: %s path (renderer identity %s the baselines')\n", same_identity ? "exact-hash" : "tolerant",
+                  same_identity ? "matches" : "differs from");
     /* the tolerant path accepts the unchanged frames too */
     assert_int_equal(golden(NULL, "--tolerant --quiet --out " OUT "/unchanged"), 0);
 }
@@ -146,7 +146,8 @@ static void other_identity_takes_the_tolerant_path(void **state)
     (void)state;
     if (same_identity != 1) skip();
     assert_int_equal(golden("LP_NATIVE_VECTOR_WIDTH=128", "--out " OUT "/v128 side_moderate"), 0);
-    assert_non_null(strstr(output, "golden side_moderate: tolerant path (renderer identity differs from the baseline)"));
+    assert_non_null(
+        strstr(output, "golden side_moderate: tolerant path (renderer identity differs from the baseline)"));
     assert_non_null(strstr(output, "128 bits"));
 }
 
@@ -160,7 +161,7 @@ static void failure_writes_frame_and_diff(void **state)
     remove(diffp);
     assert_int_equal(golden(NULL, "--mutate hide-umbilical --out " OUT "/fail side_moderate"), 1);
     assert_non_null(strstr(output, "see: glidesim compare tests/golden/side_moderate/frame-00.png " OUT
-                                    "/fail/side_moderate/frame-00.new.png --diff"));
+                                   "/fail/side_moderate/frame-00.new.png --diff"));
     gs_image a, d;
     assert_int_equal(gs_image_load_png(&a, newp, NULL), 0);
     assert_int_equal(gs_image_load_png(&d, diffp, NULL), 0);

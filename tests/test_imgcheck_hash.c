@@ -211,8 +211,8 @@ static void phash_tells_black_from_white(void **state)
 }
 
 /* Writes a PNG the library's writer cannot: 16-bit RGB, or 8-bit palette. */
-static void write_raw_png(const char *path, int w, int h, int depth, int color, png_bytep *rows,
-                          png_colorp palette, int npal)
+static void write_raw_png(const char *path, int w, int h, int depth, int color, png_bytep *rows, png_colorp palette,
+                          int npal)
 {
     FILE *f = fopen(path, "wb");
     assert_non_null(f);
@@ -221,8 +221,8 @@ static void write_raw_png(const char *path, int w, int h, int depth, int color, 
     assert_non_null(info);
     if (setjmp(png_jmpbuf(png))) fail_msg("libpng failed writing %s", path);
     png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, depth, color, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, depth, color, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
+                 PNG_FILTER_TYPE_BASE);
     if (palette) png_set_PLTE(png, info, palette, npal);
     png_write_info(png, info);
     png_write_image(png, rows);
@@ -316,16 +316,11 @@ static void bad_files_are_input_errors(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(exact_hash_ignores_png_encoding),
-        cmocka_unit_test(exact_hash_sees_one_pixel),
-        cmocka_unit_test(exact_hash_follows_its_definition),
-        cmocka_unit_test(hash_hex_round_trips),
-        cmocka_unit_test(phash_ignores_brightening),
-        cmocka_unit_test(phash_separates_unrelated),
-        cmocka_unit_test(phash_transposes_with_the_image),
-        cmocka_unit_test(phash_survives_integer_upscaling),
-        cmocka_unit_test(phash_tells_black_from_white),
-        cmocka_unit_test(other_png_formats_decode_to_rgba8),
+        cmocka_unit_test(exact_hash_ignores_png_encoding),   cmocka_unit_test(exact_hash_sees_one_pixel),
+        cmocka_unit_test(exact_hash_follows_its_definition), cmocka_unit_test(hash_hex_round_trips),
+        cmocka_unit_test(phash_ignores_brightening),         cmocka_unit_test(phash_separates_unrelated),
+        cmocka_unit_test(phash_transposes_with_the_image),   cmocka_unit_test(phash_survives_integer_upscaling),
+        cmocka_unit_test(phash_tells_black_from_white),      cmocka_unit_test(other_png_formats_decode_to_rgba8),
         cmocka_unit_test(bad_files_are_input_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

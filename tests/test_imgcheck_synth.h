@@ -25,11 +25,11 @@ static inline const char *synth_tmp_path(const char *prefix, const char *name)
 }
 
 typedef struct synth_desc {
-    int width, height;        /* 0 -> 320 x 180 */
-    int float_dx;             /* float (and cable top) moved right by this many pixels */
+    int width, height; /* 0 -> 320 x 180 */
+    int float_dx;      /* float (and cable top) moved right by this many pixels */
     bool hide_cable;
     int water_dr, water_dg, water_db; /* added to every sea pixel */
-    int brighten;             /* added to every channel of every pixel */
+    int brighten;                     /* added to every channel of every pixel */
 } synth_desc;
 
 static inline int synth_clamp(int v) { return v < 0 ? 0 : v > 255 ? 255 : v; }

@@ -94,8 +94,8 @@ static void test_success_png(void **state)
     cli_fx *f = *state;
     char out[700], *msg;
     snprintf(out, sizeof out, "%s/fig.png", f->tmp);
-    int rc = run_plot(f, &msg, 11, f->run_a, f->run_b, "--figure", "trajectory", "-o", out,
-                      "--size", "100x80", "--dpi", "100");
+    int rc = run_plot(f, &msg, 11, f->run_a, f->run_b, "--figure", "trajectory", "-o", out, "--size", "100x80", "--dpi",
+                      "100");
     if (rc != 0) fail_msg("exit %d: %s", rc, msg);
     free(msg);
     size_t len;
@@ -154,7 +154,7 @@ static void test_bad_run_folders(void **state)
     fputs("11.1,0,0\n", fp);
     fclose(fp);
     assert_int_equal(run_plot(f, &msg, 6, dir, "--figure", "heading", "-o", out), 2);
-    snprintf(want, sizeof want, "%s:13:", path);        /* header + 11 rows + the bad one */
+    snprintf(want, sizeof want, "%s:13:", path); /* header + 11 rows + the bad one */
     if (!strstr(msg, want)) fail_msg("message '%s' lacks '%s'", msg, want);
     free(msg);
 
@@ -205,8 +205,8 @@ static void test_bad_options(void **state)
     assert_int_equal(run_plot(f, &msg, 9, f->run_a, "--figure", "heading", "-o", out, "--label", "a", "--label"), 2);
     assert_non_null(strstr(msg, "needs a value"));
     free(msg);
-    assert_int_equal(run_plot(f, &msg, 10, f->run_a, "--figure", "heading", "-o", out, "--label", "a",
-                              "--label", "b"), 2);
+    assert_int_equal(run_plot(f, &msg, 10, f->run_a, "--figure", "heading", "-o", out, "--label", "a", "--label", "b"),
+                     2);
     assert_non_null(strstr(msg, "label"));
     free(msg);
     assert_int_equal(run_plot(f, &msg, 6, f->run_a, "--figure", "heading", "--bogus", out), 2);
@@ -228,8 +228,8 @@ static void test_process_determinism(void **state)
         snprintf(out[i], sizeof out[i], "%s/p%d.svg", f->tmp, i);
         pid_t pid = fork();
         if (pid == 0) {
-            execl(exe, exe, "plot", f->run_a, f->run_b, "--figure", "heading", "-o", out[i], "--label",
-                  "A", "--label", "B", (char *)NULL);
+            execl(exe, exe, "plot", f->run_a, f->run_b, "--figure", "heading", "-o", out[i], "--label", "A", "--label",
+                  "B", (char *)NULL);
             _exit(127);
         }
         int st;
@@ -248,12 +248,9 @@ static void test_process_determinism(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_success_png),
-        cmocka_unit_test(test_help),
-        cmocka_unit_test(test_unknown_figure),
-        cmocka_unit_test(test_bad_run_folders),
-        cmocka_unit_test(test_bad_options),
-        cmocka_unit_test(test_process_determinism),
+        cmocka_unit_test(test_success_png),    cmocka_unit_test(test_help),
+        cmocka_unit_test(test_unknown_figure), cmocka_unit_test(test_bad_run_folders),
+        cmocka_unit_test(test_bad_options),    cmocka_unit_test(test_process_determinism),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -18,7 +18,7 @@
 
 typedef struct fx {
     char *tmp;
-    gs_run_data a, b, h;        /* circles R 20 m / 12 m, a heading-control run */
+    gs_run_data a, b, h; /* circles R 20 m / 12 m, a heading-control run */
 } fx;
 
 static int setup(void **state)
@@ -29,8 +29,8 @@ static int setup(void **state)
     gs_error err = {0};
     fixture_desc da = {.radius_m = 20, .period_s = 100, .duration_s = 100};
     fixture_desc db = {.radius_m = 12, .period_s = 60, .duration_s = 200};
-    fixture_desc dh = {.heading_control = 1, .target_deg = 20, .duration_s = 300,
-                       .sg_mae_deg = 1.23, .sf_mae_deg = 2.5};
+    fixture_desc dh = {
+        .heading_control = 1, .target_deg = 20, .duration_s = 300, .sg_mae_deg = 1.23, .sf_mae_deg = 2.5};
     snprintf(dir, sizeof dir, "%s/A", f->tmp);
     fixture_write(dir, &da);
     if (gs_run_data_load(&f->a, dir, &err)) return -1;
@@ -141,8 +141,7 @@ static void to_data(const gs_plot_info *in, double px, double py, double *x, dou
 
 /* Largest distance of a path's vertices from a circle (centre cx, cy,
  * radius r, data units), and the largest x reached. */
-static double circle_misfit(const gs_plot_info *in, const svg_path *p, double cx, double cy, double r,
-                            double *xmax)
+static double circle_misfit(const gs_plot_info *in, const svg_path *p, double cx, double cy, double r, double *xmax)
 {
     double worst = 0;
     *xmax = -INFINITY;
@@ -155,8 +154,7 @@ static double circle_misfit(const gs_plot_info *in, const svg_path *p, double cx
     return worst;
 }
 
-static char *write_and_read(fx *f, const char *name, const gs_plot_file_desc *fd, const gs_plot_desc *d,
-                            size_t *len)
+static char *write_and_read(fx *f, const char *name, const gs_plot_file_desc *fd, const gs_plot_desc *d, size_t *len)
 {
     char path[700];
     gs_error err = {0};
@@ -177,10 +175,14 @@ static void test_two_run_overlay_svg(void **state)
     const gs_run_data *runs[2] = {&f->a, &f->b};
     const char *labels[2] = {"Condition A", "Condition B"};
     gs_plot_info info;
-    gs_plot_desc d = {.figure = GS_FIG_TRAJECTORY, .runs = runs, .n_runs = 2, .labels = labels, .info = &info,
+    gs_plot_desc d = {.figure = GS_FIG_TRAJECTORY,
+                      .runs = runs,
+                      .n_runs = 2,
+                      .labels = labels,
+                      .info = &info,
                       .title = "Turning <A> & <B>"};
     char *svg = write_and_read(f, "overlay.svg", NULL, &d, NULL);
-    assert_true(has_text(&info, "title", "Turning <A> & <B>"));   /* plain text, not markup */
+    assert_true(has_text(&info, "title", "Turning <A> & <B>")); /* plain text, not markup */
     assert_non_null(svg);
 
     /* run colours: Okabe-Ito blue #0072B2 (A) and vermillion #D55E00 (B).
@@ -188,7 +190,10 @@ static void test_two_run_overlay_svg(void **state)
      * repeated points, so compare geometry, not vertex counts: every SG
      * vertex lies on the fixture's circle (A: centre eta 20, xi 0, R 20;
      * B: R 12) and the path reaches the far side (eta = 2R). */
-    const struct { const char *rgb; double r; } RUNS[2] = {{"rgb(0%,44.7%,69.8%)", 20}, {"rgb(83.5%,36.9%,0%)", 12}};
+    const struct {
+        const char *rgb;
+        double r;
+    } RUNS[2] = {{"rgb(0%,44.7%,69.8%)", 20}, {"rgb(83.5%,36.9%,0%)", 12}};
     for (int k = 0; k < 2; k++) {
         svg_path p[8];
         int np = svg_paths_of_color(svg, RUNS[k].rgb, 100, p, 8);
@@ -209,8 +214,8 @@ static void test_two_run_overlay_svg(void **state)
 
     assert_true(has_text(&info, "legend", "Condition A"));
     assert_true(has_text(&info, "legend", "Condition B"));
-    assert_true(has_text(&info, "xlabel", "\xce\xb7 (m)"));   /* η (m) */
-    assert_true(has_text(&info, "ylabel", "\xce\xbe (m)"));   /* ξ (m) */
+    assert_true(has_text(&info, "xlabel", "\xce\xb7 (m)")); /* η (m) */
+    assert_true(has_text(&info, "ylabel", "\xce\xbe (m)")); /* ξ (m) */
 
     /* the text really is in the SVG: cairo writes each glyph as a <use> of
      * a glyph symbol, one per character drawn */
@@ -291,7 +296,9 @@ static void test_heading_unwrapped(void **state)
     assert_float_equal(in.xmax, 200, 1e-9);
     assert_true(has_text(&in, "legend", "SG"));
     assert_true(has_text(&in, "legend", "SF"));
-    assert_false(has_text(&in, "legend", "Target \xcf\x88" "d"));  /* no target in a turning run */
+    assert_false(has_text(&in, "legend",
+                          "Target \xcf\x88"
+                          "d")); /* no target in a turning run */
 }
 
 static void test_heading_error_mae(void **state)
@@ -310,7 +317,9 @@ static void test_heading_error_mae(void **state)
     /* heading with target: the target line is drawn and in the legend */
     d.figure = GS_FIG_HEADING;
     free(write_and_read(f, "htgt.svg", NULL, &d, NULL));
-    assert_true(has_text(&in, "legend", "Target \xcf\x88" "d"));
+    assert_true(has_text(&in, "legend",
+                         "Target \xcf\x88"
+                         "d"));
     assert_int_equal(in.n_data_paths, 2);
 
     /* heading-error of a run without a target is an input error */
@@ -322,7 +331,7 @@ static void test_heading_error_mae(void **state)
     snprintf(path, sizeof path, "%s/none.svg", f->tmp);
     assert_int_equal(gs_plot_write(path, NULL, &d, &err), -1);
     assert_int_equal(err.kind, GS_ERR_INPUT);
-    assert_null(fopen(path, "rb"));                  /* nothing half-written */
+    assert_null(fopen(path, "rb")); /* nothing half-written */
 }
 
 /* A time window cuts data and axes; the MAE is then recomputed over the
@@ -334,8 +343,13 @@ static void test_time_window(void **state)
     fx *f = *state;
     const gs_run_data *runs[1] = {&f->h};
     gs_plot_info in;
-    gs_plot_desc d = {.figure = GS_FIG_HEADING_ERROR, .runs = runs, .n_runs = 1, .info = &in,
-                      .window = 1, .t_min_s = 100, .t_max_s = 300};
+    gs_plot_desc d = {.figure = GS_FIG_HEADING_ERROR,
+                      .runs = runs,
+                      .n_runs = 1,
+                      .info = &in,
+                      .window = 1,
+                      .t_min_s = 100,
+                      .t_max_s = 300};
     free(write_and_read(f, "win.svg", NULL, &d, NULL));
     assert_float_equal(in.xmin, 100, 1e-9);
     assert_float_equal(in.xmax, 300, 1e-9);
@@ -397,10 +411,13 @@ static void test_file_sizes(void **state)
     fx *f = *state;
     const gs_run_data *runs[1] = {&f->a};
     gs_plot_desc d = {.figure = GS_FIG_SURGE_SPEED, .runs = runs, .n_runs = 1};
-    const struct { double w, h, dpi; int wpx, hpx; } CASES[] = {
-        {0, 0, 0, 1260, 787},          /* defaults: 160 x 100 mm at 200 dpi */
+    const struct {
+        double w, h, dpi;
+        int wpx, hpx;
+    } CASES[] = {
+        {0, 0, 0, 1260, 787}, /* defaults: 160 x 100 mm at 200 dpi */
         {80, 60, 150, 472, 354},
-        {60, 40, 100, 236, 157},       /* 236.2 x 157.5 px, rounded */
+        {60, 40, 100, 236, 157}, /* 236.2 x 157.5 px, rounded */
     };
     for (size_t i = 0; i < sizeof CASES / sizeof CASES[0]; i++) {
         gs_plot_file_desc fd = {CASES[i].w, CASES[i].h, CASES[i].dpi};
@@ -462,7 +479,7 @@ static void test_eight_runs_vertical(void **state)
     long cables = 0;
     for (const char *p = strstr(svg, "stroke:rgb(20%,20%,20%)"); p; p = strstr(p + 1, "stroke:rgb(20%,20%,20%)"))
         cables++;
-    assert_int_equal(cables, 8 * 5 + 1);       /* + the legend's swatch */
+    assert_int_equal(cables, 8 * 5 + 1); /* + the legend's swatch */
     free(svg);
 }
 
@@ -470,16 +487,24 @@ static void test_every_figure(void **state)
 {
     fx *f = *state;
     const char *ylabels[GS_FIG_COUNT] = {
-        "\xce\xbe (m)", "Depth \xce\xb6 (m)", "Heading \xcf\x88 (deg)", "Yaw rate r (deg/s)",
-        "Surge speed u (m/s)", "Sway speed v (m/s)", "Rudder angle \xce\xb4 (deg)",
-        "Umbilical tension T (N)", "Heading error \xcf\x88 \xe2\x88\x92 \xcf\x88" "d (deg)",
+        "\xce\xbe (m)",
+        "Depth \xce\xb6 (m)",
+        "Heading \xcf\x88 (deg)",
+        "Yaw rate r (deg/s)",
+        "Surge speed u (m/s)",
+        "Sway speed v (m/s)",
+        "Rudder angle \xce\xb4 (deg)",
+        "Umbilical tension T (N)",
+        "Heading error \xcf\x88 \xe2\x88\x92 \xcf\x88"
+        "d (deg)",
     };
     for (int fig = 0; fig < GS_FIG_COUNT; fig++) {
         const gs_run_data *runs[1] = {fig == GS_FIG_HEADING_ERROR ? &f->h : &f->a};
         gs_plot_info in;
         gs_plot_desc d = {.figure = (gs_plot_figure)fig, .runs = runs, .n_runs = 1, .info = &in};
         free(write_and_read(f, "every.svg", NULL, &d, NULL));
-        if (!has_text(&in, "ylabel", ylabels[fig])) fail_msg("%s: no y label '%s'", gs_plot_figure_name(fig), ylabels[fig]);
+        if (!has_text(&in, "ylabel", ylabels[fig]))
+            fail_msg("%s: no y label '%s'", gs_plot_figure_name(fig), ylabels[fig]);
         assert_true(in.n_data_paths >= 1);
         /* the plot area sits inside the figure */
         assert_true(in.area_x > 0 && in.area_y > 0);
@@ -567,8 +592,8 @@ static void assert_inside_frame(const gs_plot_info *in, const double *x, const d
         if (!isfinite(x[i]) || !isfinite(y[i])) continue;
         double py = frame_py(in, y[i]), px = frame_px(in, x[i]);
         if (py < in->area_y + my || py > in->area_y + in->area_h - my)
-            fail_msg("%s: point %zu (y = %g) is %.2f pt from the frame on an axis %g..%g (%.1f pt high)", what, i,
-                     y[i], fmin(py - in->area_y, in->area_y + in->area_h - py), in->ymin, in->ymax, in->area_h);
+            fail_msg("%s: point %zu (y = %g) is %.2f pt from the frame on an axis %g..%g (%.1f pt high)", what, i, y[i],
+                     fmin(py - in->area_y, in->area_y + in->area_h - py), in->ymin, in->ymax, in->area_h);
         if (check_x && (px < in->area_x + mx || px > in->area_x + in->area_w - mx))
             fail_msg("%s: point %zu (x = %g) is %.2f pt from the frame on an axis %g..%g", what, i, x[i],
                      fmin(px - in->area_x, in->area_x + in->area_w - px), in->xmin, in->xmax);
@@ -589,18 +614,22 @@ static void assert_inside_frame(const gs_plot_info *in, const double *x, const d
 static void test_data_inside_frame(void **state)
 {
     fx *f = *state;
-    static const struct { double lo, hi; int steps; } RANGES[] = {
-        {20, -50, 1}, {-59.9, 63, 0}, {-19.5, 39.8, 0}, {0, 100, 0}, {45.2277, 49.779, 0},
-        {-0.001, 0.002, 0}, {1000, 1000.5, 0}, {20, 20, 0}, {0, 6337, 0}, {-2.5, 2.5, 1},
+    static const struct {
+        double lo, hi;
+        int steps;
+    } RANGES[] = {
+        {20, -50, 1},       {-59.9, 63, 0},    {-19.5, 39.8, 0}, {0, 100, 0},  {45.2277, 49.779, 0},
+        {-0.001, 0.002, 0}, {1000, 1000.5, 0}, {20, 20, 0},      {0, 6337, 0}, {-2.5, 2.5, 1},
     };
-    gs_run_data run = f->b;     /* shallow: only the rudder column is replaced */
+    gs_run_data run = f->b; /* shallow: only the rudder column is replaced */
     double *y = malloc(run.n * sizeof *y);
     const double *t = run.col[GS_COL_T];
     for (size_t k = 0; k < sizeof RANGES / sizeof RANGES[0]; k++) {
         for (size_t i = 0; i < run.n; i++) {
             double s = t[i] / t[run.n - 1];
-            y[i] = RANGES[k].steps ? (t[i] < 100 ? RANGES[k].lo : RANGES[k].hi)
-                                   : RANGES[k].lo + (RANGES[k].hi - RANGES[k].lo) * 0.5 * (1 - cos(7 * s * 3.14159265358979));
+            y[i] = RANGES[k].steps
+                       ? (t[i] < 100 ? RANGES[k].lo : RANGES[k].hi)
+                       : RANGES[k].lo + (RANGES[k].hi - RANGES[k].lo) * 0.5 * (1 - cos(7 * s * 3.14159265358979));
         }
         run.col[GS_COL_RUDDER] = y;
         const gs_run_data *runs[1] = {&run};
@@ -624,11 +653,15 @@ static void test_data_inside_frame(void **state)
         for (int r = 0; r < 2; r++) {
             const gs_run_data *rd = runs[r];
             if (fig) {
-                assert_inside_frame(&in, rd->col[GS_COL_SG_NORTH], rd->col[GS_COL_SG_DOWN], rd->n, 1, 0.03, "vertical SG");
-                assert_inside_frame(&in, rd->col[GS_COL_SF_NORTH], rd->col[GS_COL_SF_DOWN], rd->n, 1, 0.03, "vertical SF");
+                assert_inside_frame(&in, rd->col[GS_COL_SG_NORTH], rd->col[GS_COL_SG_DOWN], rd->n, 1, 0.03,
+                                    "vertical SG");
+                assert_inside_frame(&in, rd->col[GS_COL_SF_NORTH], rd->col[GS_COL_SF_DOWN], rd->n, 1, 0.03,
+                                    "vertical SF");
             } else {
-                assert_inside_frame(&in, rd->col[GS_COL_SG_EAST], rd->col[GS_COL_SG_NORTH], rd->n, 1, 0.03, "trajectory SG");
-                assert_inside_frame(&in, rd->col[GS_COL_SF_EAST], rd->col[GS_COL_SF_NORTH], rd->n, 1, 0.03, "trajectory SF");
+                assert_inside_frame(&in, rd->col[GS_COL_SG_EAST], rd->col[GS_COL_SG_NORTH], rd->n, 1, 0.03,
+                                    "trajectory SG");
+                assert_inside_frame(&in, rd->col[GS_COL_SF_EAST], rd->col[GS_COL_SF_NORTH], rd->n, 1, 0.03,
+                                    "trajectory SF");
             }
         }
     }
@@ -641,11 +674,17 @@ static void test_real_turning_rudder(void **state)
 {
     fx *f = *state;
     const char *exe = getenv("GLIDESIM");
-    if (!exe || !*exe) { skip(); return; }
+    if (!exe || !*exe) {
+        skip();
+        return;
+    }
     char cmd[2048], dir[700];
     snprintf(dir, sizeof dir, "%s/turning_B", f->tmp);
     snprintf(cmd, sizeof cmd, "'%s' run scenes/paper/turning_B.yaml -o '%s' >/dev/null 2>&1", exe, dir);
-    if (system(cmd) != 0) { skip(); return; }
+    if (system(cmd) != 0) {
+        skip();
+        return;
+    }
     gs_run_data run;
     gs_error err = {0};
     assert_int_equal(gs_run_data_load(&run, dir, &err), 0);
@@ -697,7 +736,8 @@ static int check_instant_labels(const gs_run_data *run, const char *what)
     for (int i = 0; i < n; i++) {
         const gs_plot_text *a = notes[i];
         for (int j = i + 1; j < n; j++)
-            if (boxes_intersect(a, notes[j])) fail_msg("%s: labels '%s' and '%s' overlap", what, a->text, notes[j]->text);
+            if (boxes_intersect(a, notes[j]))
+                fail_msg("%s: labels '%s' and '%s' overlap", what, a->text, notes[j]->text);
         if (a->x < in.area_x || a->y < in.area_y || a->x + a->w > in.area_x + in.area_w ||
             a->y + a->h > in.area_y + in.area_h)
             fail_msg("%s: label '%s' leaves the plot area", what, a->text);
@@ -750,20 +790,13 @@ static void test_vertical_labels_apart(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_two_run_overlay_svg),
-        cmocka_unit_test(test_trajectory_axes),
-        cmocka_unit_test(test_legend_outside_when_full),
-        cmocka_unit_test(test_heading_unwrapped),
-        cmocka_unit_test(test_heading_error_mae),
-        cmocka_unit_test(test_time_window),
-        cmocka_unit_test(test_same_input_same_svg),
-        cmocka_unit_test(test_file_sizes),
-        cmocka_unit_test(test_eight_runs_vertical),
-        cmocka_unit_test(test_every_figure),
-        cmocka_unit_test(test_until_keeps_axes),
-        cmocka_unit_test(test_data_inside_frame),
-        cmocka_unit_test(test_real_turning_rudder),
-        cmocka_unit_test(test_vertical_labels_apart),
+        cmocka_unit_test(test_two_run_overlay_svg),      cmocka_unit_test(test_trajectory_axes),
+        cmocka_unit_test(test_legend_outside_when_full), cmocka_unit_test(test_heading_unwrapped),
+        cmocka_unit_test(test_heading_error_mae),        cmocka_unit_test(test_time_window),
+        cmocka_unit_test(test_same_input_same_svg),      cmocka_unit_test(test_file_sizes),
+        cmocka_unit_test(test_eight_runs_vertical),      cmocka_unit_test(test_every_figure),
+        cmocka_unit_test(test_until_keeps_axes),         cmocka_unit_test(test_data_inside_frame),
+        cmocka_unit_test(test_real_turning_rudder),      cmocka_unit_test(test_vertical_labels_apart),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

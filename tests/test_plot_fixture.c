@@ -10,11 +10,10 @@
 
 #define PI 3.14159265358979323846
 
-static const char *HEADER =
-    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
-    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
-    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
-    "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
+static const char *HEADER = "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
+                            "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
+                            "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m,"
+                            "foil_aoa_deg,foil_thrust_n,wave_elevation_ref_m,heading_target_deg";
 
 size_t fixture_write(const char *dir, const fixture_desc *in)
 {
@@ -51,15 +50,17 @@ size_t fixture_write(const char *dir, const fixture_desc *in)
         double sfn = sgn + 0.8, sfe = sge + 0.1;
         double sfd = -0.25 * sin(1.0 * t), sgd = 6.5 + 0.2 * sin(1.0 * t - 0.3);
         double su = 0.25 + 0.1 * sin(t), sv = -0.05 + 0.02 * sin(t);
-        fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                   "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                   "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,",
-                t, sfn, sfe, sfd, sfh, su * 1.1, sv * 1.2, 0.25 * cos(t), 3.6 + sin(t),
-                sgn, sge, sgd, sgh, su, sv, 0.2 * cos(t), 3.6,
-                d.heading_control ? 10 * sin(0.1 * t) : 20.0, 5 * sin(t), 150 + 40 * sin(t), -sfd,
+        fprintf(f,
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,",
+                t, sfn, sfe, sfd, sfh, su * 1.1, sv * 1.2, 0.25 * cos(t), 3.6 + sin(t), sgn, sge, sgd, sgh, su, sv,
+                0.2 * cos(t), 3.6, d.heading_control ? 10 * sin(0.1 * t) : 20.0, 5 * sin(t), 150 + 40 * sin(t), -sfd,
                 8 * sin(t), 12 + 4 * sin(t), -sfd);
-        if (isnan(tgt)) fprintf(f, "nan");
-        else fprintf(f, "%.9g", tgt);
+        if (isnan(tgt))
+            fprintf(f, "nan");
+        else
+            fprintf(f, "%.9g", tgt);
         fprintf(f, "%s\n", d.extra_column ? ",42" : "");
     }
     fclose(f);
@@ -70,8 +71,10 @@ size_t fixture_write(const char *dir, const fixture_desc *in)
                "  \"scene\": {\"name\": \"fixture\", \"sea\": {\"hs_m\": 0.5}},\n"
                "  \"hs_target_m\": 0.5,\n  \"hs_realised_m\": 0.49,\n  \"phases\": [],\n");
     if (d.heading_control)
-        fprintf(f, "  \"heading\": {\"target_deg\": %.9g, \"sf_mae_deg\": %.9g, \"sg_mae_deg\": %.9g, "
-                   "\"rudder_mv_deg\": 0.5},\n", d.target_deg, d.sf_mae_deg, d.sg_mae_deg);
+        fprintf(f,
+                "  \"heading\": {\"target_deg\": %.9g, \"sf_mae_deg\": %.9g, \"sg_mae_deg\": %.9g, "
+                "\"rudder_mv_deg\": 0.5},\n",
+                d.target_deg, d.sf_mae_deg, d.sg_mae_deg);
     else
         fprintf(f, "  \"heading\": null,\n");
     fprintf(f, "  \"umbilical\": {\"tension_mean_n\": 150, \"tension_max_n\": 190, \"slack_fraction\": 0},\n"
@@ -112,7 +115,7 @@ char *fixture_read(const char *path, size_t *len)
 void fixture_rm_rf(const char *dir)
 {
     char cmd[1200];
-    if (strncmp(dir, "/tmp/gs_plot_test_", 18) != 0) return;   /* never anything else */
+    if (strncmp(dir, "/tmp/gs_plot_test_", 18) != 0) return; /* never anything else */
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", dir);
 }

@@ -7,14 +7,14 @@
 #include <stddef.h>
 
 typedef struct fixture_desc {
-    double radius_m;            /* SG circle radius; 0 -> 20 */
-    double period_s;            /* one turn; 0 -> 100 */
-    double duration_s;          /* 0 -> 100 */
-    double dt_s;                /* 0 -> 0.1 */
-    int heading_control;        /* 1: heading settles on target_deg, no circle */
+    double radius_m;     /* SG circle radius; 0 -> 20 */
+    double period_s;     /* one turn; 0 -> 100 */
+    double duration_s;   /* 0 -> 100 */
+    double dt_s;         /* 0 -> 0.1 */
+    int heading_control; /* 1: heading settles on target_deg, no circle */
     double target_deg;
-    double sg_mae_deg, sf_mae_deg;  /* written to summary.json when heading_control */
-    int extra_column;           /* 1: append an unknown column (must be ignored) */
+    double sg_mae_deg, sf_mae_deg; /* written to summary.json when heading_control */
+    int extra_column;              /* 1: append an unknown column (must be ignored) */
 } fixture_desc;
 
 /* Writes dir/timeseries.csv and dir/summary.json (dir is created). Returns

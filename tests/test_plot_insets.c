@@ -52,7 +52,7 @@ static void test_from_record(void **state)
     assert_int_equal(r.n, 1001);
     assert_string_equal(r.name, "live");
     assert_float_equal(r.col[GS_COL_SG_HEADING][500], 90.0, 1e-9);
-    assert_float_equal(r.col[GS_COL_SG_R][500], 1.8, 1e-12);          /* pi/100 rad/s */
+    assert_float_equal(r.col[GS_COL_SG_R][500], 1.8, 1e-12); /* pi/100 rad/s */
     assert_float_equal(r.col[GS_COL_RUDDER][0], 20.0, 1e-12);
     assert_float_equal(r.col[GS_COL_SG_EAST][500], 10.0, 1e-9);
     assert_true(isnan(r.col[GS_COL_HEADING_TARGET][50]));
@@ -84,7 +84,7 @@ static void test_panels_in_their_rectangle(void **state)
     const int W = 1280, H = 720, X0 = 860, Y0 = 20, PW = 400, PH = 680;
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
     cairo_t *cr = cairo_create(s);
-    cairo_set_source_rgb(cr, 1, 0, 1);                 /* sentinel: magenta */
+    cairo_set_source_rgb(cr, 1, 0, 1); /* sentinel: magenta */
     cairo_paint(cr);
     gs_plot_info infos[3];
     gs_plot_insets_desc d = {.run = &r, .t_s = 50.0, .gap = 10, .infos = infos};

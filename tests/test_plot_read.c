@@ -37,8 +37,8 @@ static void test_fixture_roundtrip(void **state)
     assert_float_equal(r.col[GS_COL_SG_EAST][250], 20.0, 1e-6);
     assert_float_equal(r.col[GS_COL_SG_HEADING][250], 90.0, 1e-6);
     assert_true(r.has_col[GS_COL_HEADING_TARGET]);
-    assert_false(r.has_heading_target);           /* all "nan" */
-    assert_true(isnan(r.sg_mae_deg));             /* "heading": null */
+    assert_false(r.has_heading_target); /* all "nan" */
+    assert_true(isnan(r.sg_mae_deg));   /* "heading": null */
     assert_float_equal(gs_json_get_number(&r.summary, "hs_realised_m", 0), 0.49, 1e-12);
     gs_run_data_free(&r);
     fixture_rm_rf(tmp);
@@ -54,10 +54,9 @@ static int parse_csv(const char *text, gs_error *err)
     return rc;
 }
 
-static const char *HDR =
-    "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
-    "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
-    "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m";
+static const char *HDR = "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
+                         "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
+                         "rudder_deg,foil_pitch_deg,tension_n,wave_elevation_sf_m";
 static const char *ROW0 = "0,0,0,0,0,0,0,0,0,0,0,6,0,0,0,0,0,0,0,100,0";
 static const char *ROW1 = "0.1,0,0,0,0,0,0,0,0,0,0,6,0,0,0,0,0,0,0,100,0";
 
@@ -196,17 +195,15 @@ static void test_json_values(void **state)
 static void test_json_errors(void **state)
 {
     (void)state;
-    const struct { const char *text; int line; } BAD[] = {
-        {"{\"a\": 1,}", 1},
-        {"{\"a\": 1\n\"b\": 2}", 2},
-        {"[1, 2", 1},
-        {"{\"a\": nan}", 1},
-        {"{\"a\": 01}", 1},
-        {"{\"a\": \"unterminated}", 1},
-        {"{\"a\": 1} x", 1},
-        {"\n\n{\"a\": tru}", 3},
-        {"\"\\ud800\"", 1},
-        {"", 1},
+    const struct {
+        const char *text;
+        int line;
+    } BAD[] = {
+        {"{\"a\": 1,}", 1},  {"{\"a\": 1\n\"b\": 2}", 2},
+        {"[1, 2", 1},        {"{\"a\": nan}", 1},
+        {"{\"a\": 01}", 1},  {"{\"a\": \"unterminated}", 1},
+        {"{\"a\": 1} x", 1}, {"\n\n{\"a\": tru}", 3},
+        {"\"\\ud800\"", 1},  {"", 1},
     };
     for (size_t i = 0; i < sizeof BAD / sizeof BAD[0]; i++) {
         gs_json v;
@@ -229,12 +226,9 @@ static void test_json_errors(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_fixture_roundtrip),
-        cmocka_unit_test(test_csv_minimal_header),
-        cmocka_unit_test(test_csv_errors),
-        cmocka_unit_test(test_missing_files),
-        cmocka_unit_test(test_json_values),
-        cmocka_unit_test(test_json_errors),
+        cmocka_unit_test(test_fixture_roundtrip), cmocka_unit_test(test_csv_minimal_header),
+        cmocka_unit_test(test_csv_errors),        cmocka_unit_test(test_missing_files),
+        cmocka_unit_test(test_json_values),       cmocka_unit_test(test_json_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

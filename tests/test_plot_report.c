@@ -54,7 +54,7 @@ static void test_report_page(void **state)
     /* every <img> and link into figures/ points at a file of the right kind */
     int imgs = 0, links = 0;
     for (const char *p = strstr(html, "\"figures/"); p; p = strstr(p + 1, "\"figures/")) {
-        p++;                                  /* an attribute value: "figures/..." */
+        p++; /* an attribute value: "figures/..." */
         const char *q = strchr(p, '"');
         assert_non_null(q);
         char rel[256];
@@ -64,10 +64,14 @@ static void test_report_page(void **state)
         char *data = fixture_read(path, &len);
         if (!data) fail_msg("index.html links %s, which is missing", rel);
         const char *ext = strrchr(rel, '.');
-        if (!strcmp(ext, ".png")) assert_memory_equal(data, "\x89PNG", 4);
-        else if (!strcmp(ext, ".pdf")) assert_memory_equal(data, "%PDF", 4);
-        else if (!strcmp(ext, ".svg")) assert_non_null(strstr(data, "<svg"));
-        else fail_msg("unexpected figure file %s", rel);
+        if (!strcmp(ext, ".png"))
+            assert_memory_equal(data, "\x89PNG", 4);
+        else if (!strcmp(ext, ".pdf"))
+            assert_memory_equal(data, "%PDF", 4);
+        else if (!strcmp(ext, ".svg"))
+            assert_non_null(strstr(data, "<svg"));
+        else
+            fail_msg("unexpected figure file %s", rel);
         free(data);
         links++;
         if (p >= html + 9 && !strncmp(p - 5, "src=\"", 5)) imgs++;

@@ -48,9 +48,8 @@ static void test_many_ranges(void **state)
 {
     (void)state;
     const double R[][2] = {
-        {0, 1}, {0, 200}, {-0.37, 0.52}, {0.057, 0.11}, {-180, 180}, {1e-4, 3e-4},
-        {123456, 123789}, {-20, 0}, {0.161, 0.17}, {-3.2e5, 7.7e6}, {99.5, 100.5},
-        {-0.001, 0.0013}, {12.3, 12.3001}, {720, -5},
+        {0, 1},   {0, 200},      {-0.37, 0.52},   {0.057, 0.11}, {-180, 180},      {1e-4, 3e-4},    {123456, 123789},
+        {-20, 0}, {0.161, 0.17}, {-3.2e5, 7.7e6}, {99.5, 100.5}, {-0.001, 0.0013}, {12.3, 12.3001}, {720, -5},
     };
     for (size_t i = 0; i < sizeof R / sizeof R[0]; i++)
         for (int maxi = 3; maxi <= 10; maxi++) check_range(R[i][0], R[i][1], maxi);
@@ -107,9 +106,10 @@ static void test_labels(void **state)
     (void)state;
     char b[32];
     gs_ticks_label(-2.5, 1, b, sizeof b);
-    assert_string_equal(b, "\xe2\x88\x92" "2.5");     /* U+2212 minus, not a hyphen */
+    assert_string_equal(b, "\xe2\x88\x92"
+                           "2.5"); /* U+2212 minus, not a hyphen */
     gs_ticks_label(-1e-17, 1, b, sizeof b);
-    assert_string_equal(b, "0.0");                    /* no "-0" */
+    assert_string_equal(b, "0.0"); /* no "-0" */
     gs_ticks_label(0.25, 2, b, sizeof b);
     assert_string_equal(b, "0.25");
     gs_ticks_label(150, 0, b, sizeof b);
@@ -121,7 +121,7 @@ static void test_inside(void **state)
     (void)state;
     gs_ticks t;
     gs_ticks_inside(-3.3, 17.9, 5, &t);
-    assert_int_equal(t.n, 4);                 /* 0, 5, 10, 15 */
+    assert_int_equal(t.n, 4); /* 0, 5, 10, 15 */
     assert_float_equal(t.first, 0, 0);
     assert_float_equal(t.last, 15, 1e-12);
 }
@@ -129,11 +129,8 @@ static void test_inside(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_many_ranges),
-        cmocka_unit_test(test_known_answers),
-        cmocka_unit_test(test_nice_step),
-        cmocka_unit_test(test_labels),
-        cmocka_unit_test(test_inside),
+        cmocka_unit_test(test_many_ranges), cmocka_unit_test(test_known_answers), cmocka_unit_test(test_nice_step),
+        cmocka_unit_test(test_labels),      cmocka_unit_test(test_inside),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -85,15 +85,15 @@ static void test_wamit_conventions(void **state)
     assert_int_equal(gs_wave_field_make(&wf, &sd, 1, &err), 0);
     gs_rao_table t;
     assert_int_equal(gs_rao_table_make_wamit(&t, &wf, &d, &err), 0);
-    int h_port = t.n_head * 3 / 4;   /* glidesim heading 270 deg = travelling to port */
+    int h_port = t.n_head * 3 / 4; /* glidesim heading 270 deg = travelling to port */
     int h_stbd = t.n_head / 4;
     for (int i = 0; i < wf.n; i++) {
         size_t base_p = ((size_t)h_port * GS_MODES) * (size_t)t.n_comp + (size_t)i;
         size_t base_s = ((size_t)h_stbd * GS_MODES) * (size_t)t.n_comp + (size_t)i;
-        double rg = GS_RHO_KG_M3 * GS_G_M_S2 * wf.amp_m[i];   /* the table holds a_i H */
-        assert_true(fabs(t.re[base_p + (size_t)GS_MODE_HEAVE * t.n_comp] + rg) < 1e-6);   /* z down: -rho g */
-        assert_true(fabs(t.im[base_p + (size_t)GS_MODE_SWAY * t.n_comp] + rg) < 1e-6);    /* toward port: -y */
-        assert_true(fabs(t.im[base_s + (size_t)GS_MODE_SWAY * t.n_comp] - rg) < 1e-6);    /* mirrored: +y */
+        double rg = GS_RHO_KG_M3 * GS_G_M_S2 * wf.amp_m[i];                             /* the table holds a_i H */
+        assert_true(fabs(t.re[base_p + (size_t)GS_MODE_HEAVE * t.n_comp] + rg) < 1e-6); /* z down: -rho g */
+        assert_true(fabs(t.im[base_p + (size_t)GS_MODE_SWAY * t.n_comp] + rg) < 1e-6);  /* toward port: -y */
+        assert_true(fabs(t.im[base_s + (size_t)GS_MODE_SWAY * t.n_comp] - rg) < 1e-6);  /* mirrored: +y */
     }
     gs_rao_table_free(&t);
     gs_wave_field_free(&wf);

@@ -29,8 +29,7 @@
 static cli_result run_render(const char *const *args)
 {
     cli_result r = cli_run(NULL, args);
-    if (r.status != 0)
-        fprintf(stderr, "glidesim stderr:\n%s\n", r.err);
+    if (r.status != 0) fprintf(stderr, "glidesim stderr:\n%s\n", r.err);
     return r;
 }
 
@@ -83,11 +82,11 @@ static void test_mp4_decodes_back(void **state)
     int w, h, fmt;
     double dur;
     int n = decode_all(path, codec, &w, &h, &fmt, &dur);
-    assert_int_equal(n, 30);             /* 1 s at the demo's 30 fps */
+    assert_int_equal(n, 30); /* 1 s at the demo's 30 fps */
     assert_int_equal(w, 320);
     assert_int_equal(h, 180);
     assert_int_equal(fmt, AV_PIX_FMT_YUV420P);
-    assert_string_equal(codec, "h264");  /* Debian's libavcodec has libx264 */
+    assert_string_equal(codec, "h264"); /* Debian's libavcodec has libx264 */
     assert_true(dur > 0.99 && dur < 1.01);
     /* no temporary file left behind */
     snprintf(path2, sizeof path2, "%s/demo.mp4.tmp", dir);
@@ -137,8 +136,8 @@ static void render_pngs(const char *name, const char *lp_threads, char *dir, siz
         setenv("LP_NUM_THREADS", lp_threads, 1);
     else
         unsetenv("LP_NUM_THREADS");
-    const char *args[] = {"render", SCENE, "-o", dir, SHORT, "--set", "render.start_s=0.8",
-                          "--png", "--no-video", "-q", NULL};
+    const char *args[] = {"render", SCENE,        "-o", dir, SHORT, "--set", "render.start_s=0.8",
+                          "--png",  "--no-video", "-q", NULL};
     cli_result r = run_render(args);
     unsetenv("LP_NUM_THREADS");
     assert_int_equal(r.status, 0);
@@ -154,7 +153,7 @@ static void test_frames_identical_across_threads(void **state)
     render_pngs("render_lp_3", "3", d3, sizeof d3);
     char frames[1100];
     snprintf(frames, sizeof frames, "%s/frames", d0);
-    assert_int_equal(cli_dir_count(frames), 6);   /* 0.8 .. 1.0 s at 30 fps */
+    assert_int_equal(cli_dir_count(frames), 6); /* 0.8 .. 1.0 s at 30 fps */
     for (int k = 0; k < 6; k++) {
         uint8_t *a = read_frame(d0, k), *b = read_frame(d1, k), *c = read_frame(d3, k);
         assert_memory_equal(a, b, 320 * 180 * 4);
@@ -175,8 +174,9 @@ static void test_figure_layout(void **state)
     (void)state;
     char dir[1024], run_dir[1024], path[1200], path2[1200];
     cli_fresh_dir("render_figure", dir, sizeof dir);
-    const char *args[] = {"render", SCENE, "-o", dir, SHORT, "--set", "render.layout=figure",
-                          "--set", "render.start_s=0.9", "--png", "-q", NULL};
+    const char *args[] = {
+        "render", SCENE, "-o", dir, SHORT, "--set", "render.layout=figure", "--set", "render.start_s=0.9",
+        "--png",  "-q",  NULL};
     cli_result r = run_render(args);
     assert_int_equal(r.status, 0);
     cli_result_free(&r);
@@ -184,7 +184,7 @@ static void test_figure_layout(void **state)
     char codec[32];
     int w, h, fmt;
     double dur;
-    assert_int_equal(decode_all(path, codec, &w, &h, &fmt, &dur), 3);   /* 0.9 .. 1.0 s */
+    assert_int_equal(decode_all(path, codec, &w, &h, &fmt, &dur), 3); /* 0.9 .. 1.0 s */
     assert_int_equal(w, 320);
     assert_int_equal(h, 180);
     uint8_t *px = read_frame(dir, 2);
@@ -229,10 +229,9 @@ static void expect_bad_input(const char *name, const char *const *extra, int nex
     args[n] = NULL;
     cli_result r = cli_run(NULL, args);
     assert_int_equal(r.status, 2);
-    if (!strstr(r.err, needle))
-        fprintf(stderr, "stderr was: %s\n", r.err);
+    if (!strstr(r.err, needle)) fprintf(stderr, "stderr was: %s\n", r.err);
     assert_non_null(strstr(r.err, needle));
-    assert_int_equal(cli_dir_count(dir), 0);    /* nothing written */
+    assert_int_equal(cli_dir_count(dir), 0); /* nothing written */
     cli_result_free(&r);
 }
 
@@ -266,7 +265,7 @@ static void test_unwritable_output_exit_2(void **state)
     cli_result r = cli_run(NULL, args);
     assert_int_equal(r.status, 2);
     assert_non_null(strstr(r.err, out));
-    assert_int_equal(cli_dir_count(dir), 1);    /* just the file we made */
+    assert_int_equal(cli_dir_count(dir), 1); /* just the file we made */
     cli_result_free(&r);
 }
 

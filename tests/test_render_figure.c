@@ -22,7 +22,7 @@
 
 enum { W = 640, H = 360, GUARD = 64 };
 #define T_FRAME_S 4.0
-#define PI 3.14159265358979323846
+#define PI        3.14159265358979323846
 
 /* Condition B sea, a 20 deg rudder from t = 1 s (a turn, so the trajectory
  * bends), top camera (only sea in view: no sky colours to confuse with the
@@ -68,8 +68,7 @@ static uint8_t *frame(const gs_sim_desc *d, const gs_render_settings *rs, double
     gs_error err;
     memset(&err, 0, sizeof err);
     int rc = gs_render_scene_frame(d, rs, t_s, px, &err);
-    if (rc)
-        fprintf(stderr, "render: %s\n", err.message);
+    if (rc) fprintf(stderr, "render: %s\n", err.message);
     assert_int_equal(rc, 0);
     for (size_t i = n; i < n + GUARD; i++) assert_int_equal(px[i], 0xA5);
     return px;
@@ -80,13 +79,11 @@ static uint8_t *frame(const gs_sim_desc *d, const gs_render_settings *rs, double
  * and a colour merely near the palette does not). */
 static int on_white_blend(const uint8_t *p, const int c[3])
 {
-    int k = c[0] < c[2] ? 0 : 2;            /* the channel farthest from white */
+    int k = c[0] < c[2] ? 0 : 2; /* the channel farthest from white */
     double a = (255.0 - p[k]) / (255.0 - c[k]);
-    if (a < 0.5 || a > 1.05)
-        return 0;
+    if (a < 0.5 || a > 1.05) return 0;
     for (int ch = 0; ch < 3; ch++)
-        if (fabs(p[ch] - (255.0 + a * (c[ch] - 255.0))) > 8.0)
-            return 0;
+        if (fabs(p[ch] - (255.0 + a * (c[ch] - 255.0))) > 8.0) return 0;
     return 1;
 }
 
@@ -129,10 +126,7 @@ static int panel_x_for(int w, int h)
     return px;
 }
 
-static int panel_x(void)
-{
-    return panel_x_for(W, H);
-}
+static int panel_x(void) { return panel_x_for(W, H); }
 
 static void test_view_left_panels_right(void **state)
 {
@@ -146,13 +140,12 @@ static void test_view_left_panels_right(void **state)
     /* the left part is the renderer's frame at the view size, byte for byte */
     gs_render_settings view = settings("plain", "", x0, H);
     uint8_t *v = frame(&d, &view, T_FRAME_S);
-    for (int y = 0; y < H; y++)
-        assert_memory_equal(f + (size_t)y * W * 4, v + (size_t)y * x0 * 4, (size_t)x0 * 4);
+    for (int y = 0; y < H; y++) assert_memory_equal(f + (size_t)y * W * 4, v + (size_t)y * x0 * 4, (size_t)x0 * 4);
 
     long sg = count_in_panels(f, x0, BLUE), sf = count_in_panels(f, x0, VERMILLION);
     long sg_plain = count_in_panels(p, x0, BLUE), sf_plain = count_in_panels(p, x0, VERMILLION);
-    fprintf(stderr, "palette pixels in the column: figure SG %ld SF %ld, plain SG %ld SF %ld\n", sg, sf,
-            sg_plain, sf_plain);
+    fprintf(stderr, "palette pixels in the column: figure SG %ld SF %ld, plain SG %ld SF %ld\n", sg, sf, sg_plain,
+            sf_plain);
     assert_true(sg >= 40);
     assert_true(sf >= 40);
     assert_int_equal(sg_plain, 0);
@@ -233,7 +226,7 @@ static void test_small_preview(void **state)
         for (int x = x0; x < SW; x++) {
             const uint8_t *p = f + ((size_t)y * SW + x) * 4;
             white += p[0] == 255 && p[1] == 255 && p[2] == 255;
-            traced += p[2] > p[0] + 60 && p[1] > p[0] + 30;    /* bluish, as the SG line */
+            traced += p[2] > p[0] + 60 && p[1] > p[0] + 30; /* bluish, as the SG line */
         }
     assert_true(white > (long)(SW - x0) * SH / 2);
     assert_true(traced > 0);

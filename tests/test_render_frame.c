@@ -65,8 +65,7 @@ static gs_renderer *make_renderer(gs_camera_kind cam, gs_gl_backend backend)
     gs_error err;
     memset(&err, 0, sizeof err);
     gs_renderer *r = gs_renderer_make(&d, &err);
-    if (!r)
-        fprintf(stderr, "renderer: %s\n", err.message);
+    if (!r) fprintf(stderr, "renderer: %s\n", err.message);
     assert_non_null(r);
     return r;
 }
@@ -112,9 +111,9 @@ static void test_sky_above_water_below(void **state)
     double sky[3], sea[3];
     row_mean(px, (int)yh - 6, sky);
     row_mean(px, (int)yh + 60 < H ? (int)yh + 60 : H - 1, sea);
-    assert_true(sky[2] > sky[0]);              /* blue sky */
+    assert_true(sky[2] > sky[0]); /* blue sky */
     assert_true(luma(sky) > 150);
-    assert_true(sea[2] > sea[0] && sea[1] > sea[0]);   /* blue-green water */
+    assert_true(sea[2] > sea[0] && sea[1] > sea[0]); /* blue-green water */
     assert_true(luma(sea) < luma(sky) - 40);
     /* every pixel opaque */
     for (size_t i = 0; i < (size_t)W * H; i++) assert_int_equal(px[4 * i + 3], 255);
@@ -137,8 +136,7 @@ static void test_float_where_projected(void **state)
     assert_true(x > 20 && x < W - 20 && y > 20 && y < H - 20);
     int hits = 0;
     for (int dy = -2; dy <= 2; dy++)
-        for (int dx = -2; dx <= 2; dx++)
-            hits += orange(px + ((size_t)((int)y + dy) * W + (size_t)((int)x + dx)) * 4);
+        for (int dx = -2; dx <= 2; dx++) hits += orange(px + ((size_t)((int)y + dy) * W + (size_t)((int)x + dx)) * 4);
     assert_true(hits >= 5);
     /* and the sea beside it is not the hull */
     for (int dx = 35; dx <= 45; dx++) {
@@ -252,7 +250,7 @@ static uint8_t *cable_frame(double tension_n, double *x, double *y)
     memset(&s, 0, sizeof s);
     s.t_s = 1.0;
     s.sf.down_m = 0.02;
-    s.sg.down_m = 7.02;          /* straight below: a taut 7 m cable */
+    s.sg.down_m = 7.02; /* straight below: a taut 7 m cable */
     s.tension_n = tension_n;
     s.heading_target_rad = NAN;
     gs_renderer *r = make_renderer(GS_CAMERA_UNDERWATER, GS_GL_BACKEND_OSMESA);
@@ -320,7 +318,7 @@ static void test_frame_ahead_identical(void **state)
         assert_memory_equal(pa, pb, (size_t)W * H * 4);
     }
     gs_renderer_free(a);
-    gs_renderer_free(b);   /* with a prefetch still running */
+    gs_renderer_free(b); /* with a prefetch still running */
     free(pa);
     free(pb);
     gs_sim_free(sim);
@@ -353,11 +351,16 @@ static void test_scene_frame_matches(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sky_above_water_below), cmocka_unit_test(test_float_where_projected),
-        cmocka_unit_test(test_two_renderers_identical), cmocka_unit_test(test_osmesa_equals_egl),
-        cmocka_unit_test(test_bad_sizes),             cmocka_unit_test(test_broken_shader_reports_log),
-        cmocka_unit_test(test_hud_draws_text),        cmocka_unit_test(test_cable_coloured_by_tension),
-        cmocka_unit_test(test_scene_frame_matches),   cmocka_unit_test(test_frame_ahead_identical),
+        cmocka_unit_test(test_sky_above_water_below),
+        cmocka_unit_test(test_float_where_projected),
+        cmocka_unit_test(test_two_renderers_identical),
+        cmocka_unit_test(test_osmesa_equals_egl),
+        cmocka_unit_test(test_bad_sizes),
+        cmocka_unit_test(test_broken_shader_reports_log),
+        cmocka_unit_test(test_hud_draws_text),
+        cmocka_unit_test(test_cable_coloured_by_tension),
+        cmocka_unit_test(test_scene_frame_matches),
+        cmocka_unit_test(test_frame_ahead_identical),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -21,8 +21,7 @@ static gs_wave_field make_sea(double spreading)
     gs_error err;
     memset(&err, 0, sizeof err);
     /* condition B of the paper: Hs 1.25 m, peak 0.84 rad/s */
-    gs_sea_desc sd = {.hs_m = 1.25, .peak_frequency_rad_s = 0.84, .direction_rad = 0.4,
-                      .spreading_s = spreading};
+    gs_sea_desc sd = {.hs_m = 1.25, .peak_frequency_rad_s = 0.84, .direction_rad = 0.4, .spreading_s = spreading};
     assert_int_equal(gs_wave_field_make(&wf, &sd, 11, &err), 0);
     return wf;
 }
@@ -48,8 +47,7 @@ static void check_against_wave_field(double spreading)
     double worst = 0.0, worst_slope = 0.0;
     for (int row = 0; row < m.n; row++)
         for (int col = 0; col < m.n; col++) {
-            if (!node_resolved(&m, &wf, row, col))
-                continue;
+            if (!node_resolved(&m, &wf, row, col)) continue;
             double x = gs_sea_mesh_node_north(&m, row), y = gs_sea_mesh_node_east(&m, col);
             double eta = gs_wave_field_elevation(&wf, x, y, t), dx, dy, e2;
             gs_wave_field_surface_batch(&wf, 1, &x, &y, t, &e2, &dx, &dy);
@@ -125,8 +123,8 @@ static void test_fade(void **state)
 {
     (void)state;
     assert_true(gs_sea_mesh_fade(0.0, 100.0) == 1.0);
-    assert_true(gs_sea_mesh_fade(1.0, 0.5) == 1.0);    /* 12 nodes per wavelength */
-    assert_true(gs_sea_mesh_fade(-1.0, 2.0) == 0.0);   /* 3 nodes per wavelength */
+    assert_true(gs_sea_mesh_fade(1.0, 0.5) == 1.0);  /* 12 nodes per wavelength */
+    assert_true(gs_sea_mesh_fade(-1.0, 2.0) == 0.0); /* 3 nodes per wavelength */
     double mid = gs_sea_mesh_fade(1.0, 1.1);
     assert_true(mid > 0.0 && mid < 1.0);
 }
@@ -150,9 +148,12 @@ static void test_calm_sea_is_flat(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_long_crested_matches), cmocka_unit_test(test_short_crested_matches),
-        cmocka_unit_test(test_threads_bit_identical), cmocka_unit_test(test_grid_layout),
-        cmocka_unit_test(test_fade),                 cmocka_unit_test(test_calm_sea_is_flat),
+        cmocka_unit_test(test_long_crested_matches),
+        cmocka_unit_test(test_short_crested_matches),
+        cmocka_unit_test(test_threads_bit_identical),
+        cmocka_unit_test(test_grid_layout),
+        cmocka_unit_test(test_fade),
+        cmocka_unit_test(test_calm_sea_is_flat),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -36,7 +36,7 @@ static void test_fourth_order(void **state)
 static void decay_t(void *ctx, double t, const double *y, double *dydt)
 {
     (void)ctx;
-    dydt[0] = -t * y[0];      /* explicit time dependence: y = exp(-t^2/2) */
+    dydt[0] = -t * y[0]; /* explicit time dependence: y = exp(-t^2/2) */
 }
 
 static void test_time_dependent(void **state)

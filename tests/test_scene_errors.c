@@ -17,10 +17,10 @@
 typedef struct bad_case {
     const char *name;
     const char *text;
-    const char *set;        /* one --set, or NULL; the error is at it when line is 0 */
-    int line;               /* expected line; 0 = none / --set */
-    const char *key;        /* expected key ("" = none) */
-    const char *message;    /* substring of the message */
+    const char *set;     /* one --set, or NULL; the error is at it when line is 0 */
+    int line;            /* expected line; 0 = none / --set */
+    const char *key;     /* expected key ("" = none) */
+    const char *message; /* substring of the message */
 } bad_case;
 
 #define OK_SIM "sim:\n  duration_s: 10\n"
@@ -34,12 +34,16 @@ static const bad_case CASES[] = {
     {"unknown_vehicle_key", OK_SIM "vehicle:\n  glider:\n    mass: 3\n", NULL, 5, "vehicle.glider.mass",
      "did you mean vehicle.glider.mass_kg?"},
     /* wrong type */
-    {"string_for_number", OK_SIM "sea:\n  hs_m: high\n", NULL, 4, "sea.hs_m", "expected a number, got the string 'high'"},
-    {"quoted_number", OK_SIM "sea:\n  hs_m: \"1.5\"\n", NULL, 4, "sea.hs_m", "got the quoted string '1.5' (write it without quotes)"},
-    {"list_for_number", "sim:\n  duration_s: [1, 2]\n", NULL, 2, "sim.duration_s", "expected a number, got a sequence (a list)"},
+    {"string_for_number", OK_SIM "sea:\n  hs_m: high\n", NULL, 4, "sea.hs_m",
+     "expected a number, got the string 'high'"},
+    {"quoted_number", OK_SIM "sea:\n  hs_m: \"1.5\"\n", NULL, 4, "sea.hs_m",
+     "got the quoted string '1.5' (write it without quotes)"},
+    {"list_for_number", "sim:\n  duration_s: [1, 2]\n", NULL, 2, "sim.duration_s",
+     "expected a number, got a sequence (a list)"},
     {"float_for_int", OK_SIM "sea:\n  components: 12.5\n", NULL, 4, "sea.components",
      "expected an integer, got the number 12.5"},
-    {"bad_bool", OK_SIM "sea:\n  diffraction: maybe\n", NULL, 4, "sea.diffraction", "expected true or false, got the string 'maybe'"},
+    {"bad_bool", OK_SIM "sea:\n  diffraction: maybe\n", NULL, 4, "sea.diffraction",
+     "expected true or false, got the string 'maybe'"},
     {"bad_choice", OK_SIM "render:\n  camera: drone\n", NULL, 4, "render.camera",
      "must be one of follow|side|top|underwater"},
     {"section_is_scalar", OK_SIM "sea: 3\n", NULL, 3, "sea", "expected a section of keys, got the number 3"},
@@ -52,8 +56,8 @@ static const bad_case CASES[] = {
      "got the boolean true"},
     {"schedule_string", "sim: {duration_s: 10}\ncontrol:\n  schedule: left\n", NULL, 3, "control.schedule",
      "got the string 'left'"},
-    {"schedule_entry_number", "sim: {duration_s: 10}\ncontrol:\n  schedule: [5]\n", NULL, 3,
-     "control.schedule[0]", "expected a pair [t_s, rudder_deg], got the number 5"},
+    {"schedule_entry_number", "sim: {duration_s: 10}\ncontrol:\n  schedule: [5]\n", NULL, 3, "control.schedule[0]",
+     "expected a pair [t_s, rudder_deg], got the number 5"},
     {"list_for_section", OK_SIM "render: [1, 2]\n", NULL, 3, "render", "got a sequence (a list)"},
     {"camera_number", OK_SIM "render:\n  camera: 3\n", NULL, 4, "render.camera", "must be one of"},
     {"set_number_for_section", OK_SIM, "sim=5", 0, "sim", "expected a section of keys, got the number 5"},
@@ -83,8 +87,7 @@ static const bad_case CASES[] = {
     {"set_end_after_run", OK_SIM, "render.end_s=10.5", 0, "render.end_s", "after the end of the run"},
     {"start_after_end", OK_SIM "render:\n  start_s: 6\n  end_s: 4\n", NULL, 5, "render.end_s",
      "render.start_s (6 s) must be before render.end_s (4 s)"},
-    {"start_equals_end", OK_SIM "render:\n  end_s: 4\n  start_s: 4\n", NULL, 5, "render.start_s",
-     "must be before"},
+    {"start_equals_end", OK_SIM "render:\n  end_s: 4\n  start_s: 4\n", NULL, 5, "render.start_s", "must be before"},
     {"start_negative", OK_SIM "render:\n  start_s: -1\n", NULL, 4, "render.start_s", "must be in [0, 1e+06]"},
     {"end_zero", OK_SIM "render:\n  end_s: 0\n", NULL, 4, "render.end_s", "must be in (0, 1e+06]"},
     {"start_at_run_end", OK_SIM "render:\n  start_s: 10\n", NULL, 4, "render.start_s", "nothing to render"},
@@ -94,8 +97,8 @@ static const bad_case CASES[] = {
      "whole multiple of sim.dt_s"},
     {"schedule_order", "sim: {duration_s: 10}\ncontrol:\n  schedule:\n    - [0, 20]\n    - [0, -50]\n", NULL, 5,
      "control.schedule[1]", "times must increase"},
-    {"schedule_pair", "sim: {duration_s: 10}\ncontrol:\n  schedule: [[0, 20, 3]]\n", NULL, 3,
-     "control.schedule[0]", "expected a pair [t_s, rudder_deg], got a sequence of 3 items"},
+    {"schedule_pair", "sim: {duration_s: 10}\ncontrol:\n  schedule: [[0, 20, 3]]\n", NULL, 3, "control.schedule[0]",
+     "expected a pair [t_s, rudder_deg], got a sequence of 3 items"},
     {"vehicle_negative_mass", OK_SIM "vehicle:\n  float:\n    mass_kg: -60\n", NULL, 5, "vehicle.float.mass_kg",
      "must be in (0"},
     /* non-finite numbers, YAML and C spellings */
@@ -144,7 +147,8 @@ static int check_case(const bad_case *c)
     gs_error_format(&err, where, (int)sizeof where);
     if (err.kind != GS_ERR_INPUT) return print_error("%s: kind %d: %s\n", c->name, (int)err.kind, where), 1;
     if (err.line != c->line) return print_error("%s: line %d, expected %d: %s\n", c->name, err.line, c->line, where), 1;
-    if (strcmp(err.key, c->key)) return print_error("%s: key '%s', expected '%s': %s\n", c->name, err.key, c->key, where), 1;
+    if (strcmp(err.key, c->key))
+        return print_error("%s: key '%s', expected '%s': %s\n", c->name, err.key, c->key, where), 1;
     if (!strstr(err.message, c->message))
         return print_error("%s: message '%s' lacks '%s'\n", c->name, err.message, c->message), 1;
     if (c->set && c->line == 0) {
@@ -178,7 +182,6 @@ static void test_unreadable_files(void **state)
     assert_int_equal(gs_scene_load(&sc, "scenes", NULL, 0, &err), -1);
     assert_string_equal(err.file, "scenes");
     assert_non_null(strstr(err.message, "folder"));
-
 }
 
 /* Loads a scene that must fail; returns the formatted error. */
@@ -209,13 +212,15 @@ static void test_named_file_missing(void **state)
     const char *got = load_fails("rao_missing", OK_SIM "sea:\n  hs_m: 0\n  rao_file: nofile.3\n", NULL, &err);
     snprintf(want, sizeof want,
              "%s/scene_tests/rao_missing.yaml:5: sea.rao_file: cannot open WAMIT file 'nofile.3' "
-             "(resolved to %s/nofile.3): No such file or directory", GS_TEST_BINARY_DIR, dir);
+             "(resolved to %s/nofile.3): No such file or directory",
+             GS_TEST_BINARY_DIR, dir);
     assert_string_equal(got, want);
 
     got = load_fails("vehicle_missing", OK_SIM "vehicle:\n  file: nofile.yaml\n", NULL, &err);
     snprintf(want, sizeof want,
              "%s/scene_tests/vehicle_missing.yaml:4: vehicle.file: cannot open vehicle file 'nofile.yaml' "
-             "(resolved to %s/nofile.yaml): No such file or directory", GS_TEST_BINARY_DIR, dir);
+             "(resolved to %s/nofile.yaml): No such file or directory",
+             GS_TEST_BINARY_DIR, dir);
     assert_string_equal(got, want);
 
     /* "sub/.." is cleaned up in the resolved path when the folder exists. */
@@ -241,7 +246,8 @@ static void test_named_file_missing(void **state)
     got = load_fails("polar_missing_scene", OK_SIM "vehicle:\n  glider:\n    foil_polar_file: p.csv\n", NULL, &err);
     snprintf(want, sizeof want,
              "%s/scene_tests/polar_missing_scene.yaml:5: vehicle.glider.foil_polar_file: cannot open polar file "
-             "'p.csv' (resolved to %s/p.csv): No such file or directory", GS_TEST_BINARY_DIR, dir);
+             "'p.csv' (resolved to %s/p.csv): No such file or directory",
+             GS_TEST_BINARY_DIR, dir);
     assert_string_equal(got, want);
 }
 
@@ -272,8 +278,8 @@ static void test_copied_vehicle_polar(void **state)
     gs_error err;
     const char *got = load_fails("uses_copied_vehicle", OK_SIM "vehicle:\n  file: copied_vehicle.yaml\n", NULL, &err);
     char want[2400];
-    snprintf(want, sizeof want, "%s:%d: glider.foil_polar_file: cannot open polar file '%s' (resolved to ", vpath,
-             line, given);
+    snprintf(want, sizeof want, "%s:%d: glider.foil_polar_file: cannot open polar file '%s' (resolved to ", vpath, line,
+             given);
     if (strncmp(got, want, strlen(want))) fail_msg("got  %s\nwant %s...", got, want);
     /* "../" from scene_tests is the build folder; the missing polars/ folder
      * there is spelled out without "..". */
@@ -284,7 +290,10 @@ static void test_copied_vehicle_polar(void **state)
     snprintf(want, sizeof want, "(resolved to %s/polars%s)", build_real, slash);
     if (strncmp(given, "../polars/", 10)) fail_msg("the shipped vehicle names its polar as %s", given);
     if (!strstr(got, want)) fail_msg("got  %s\nlacks %s", got, want);
-    snprintf(want, sizeof want, "No such file or directory ('copied_vehicle.yaml' named by vehicle.file at %s/scene_tests/uses_copied_vehicle.yaml:4)", GS_TEST_BINARY_DIR);
+    snprintf(want, sizeof want,
+             "No such file or directory ('copied_vehicle.yaml' named by vehicle.file at "
+             "%s/scene_tests/uses_copied_vehicle.yaml:4)",
+             GS_TEST_BINARY_DIR);
     if (!strstr(got, want)) fail_msg("got  %s\nlacks %s", got, want);
 }
 
@@ -299,20 +308,25 @@ static void test_named_file_inside_errors(void **state)
 
     scene_test_write_file("bad.3", "1.0 0 3 0.5 0 0.5 0\n2.0 0 3 abc\n");
     const char *got = load_fails("named_rao_bad", OK_SIM "sea:\n  rao_file: bad.3\n", NULL, &err);
-    snprintf(want, sizeof want, "%s/bad.3:2: sea.rao_file: expected 7 numbers: PER BETA I Mod Pha Re Im "
-             "('bad.3' named by sea.rao_file at %s/named_rao_bad.yaml:4)", scene_dir, scene_dir);
+    snprintf(want, sizeof want,
+             "%s/bad.3:2: sea.rao_file: expected 7 numbers: PER BETA I Mod Pha Re Im "
+             "('bad.3' named by sea.rao_file at %s/named_rao_bad.yaml:4)",
+             scene_dir, scene_dir);
     assert_string_equal(got, want);
 
     scene_test_write("bad_vehicle", "float:\n  mass_kg: 60\n  beam_m: wide\n");
     got = load_fails("uses_bad_vehicle", OK_SIM "vehicle: {file: bad_vehicle.yaml}\n", NULL, &err);
-    snprintf(want, sizeof want, "%s/bad_vehicle.yaml:3: float.beam_m: expected a number, got the string 'wide' "
-             "('bad_vehicle.yaml' named by vehicle.file at %s/uses_bad_vehicle.yaml:3)", scene_dir, scene_dir);
+    snprintf(want, sizeof want,
+             "%s/bad_vehicle.yaml:3: float.beam_m: expected a number, got the string 'wide' "
+             "('bad_vehicle.yaml' named by vehicle.file at %s/uses_bad_vehicle.yaml:3)",
+             scene_dir, scene_dir);
     assert_string_equal(got, want);
 
     scene_test_write_file("bad_polar.csv", "alpha,cl,cd\n0,0,0.01\n");
     scene_test_write("polar_vehicle", "glider:\n  foil_count: 6\n  foil_polar_file: bad_polar.csv\n");
     got = load_fails("uses_polar_vehicle", OK_SIM "vehicle:\n  file: polar_vehicle.yaml\n", NULL, &err);
-    snprintf(want, sizeof want, "%s/bad_polar.csv:1: header must be 'alpha_deg,cl,cd' "
+    snprintf(want, sizeof want,
+             "%s/bad_polar.csv:1: header must be 'alpha_deg,cl,cd' "
              "('bad_polar.csv' named by glider.foil_polar_file at %s/polar_vehicle.yaml:3; "
              "'polar_vehicle.yaml' named by vehicle.file at %s/uses_polar_vehicle.yaml:4)",
              scene_dir, scene_dir, scene_dir);

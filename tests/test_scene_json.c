@@ -23,8 +23,8 @@
 static int python_check(const char *json_path, const char *asserts)
 {
     char cmd[4096];
-    snprintf(cmd, sizeof cmd,
-             "python3 -c 'import json,sys,math\nd=json.load(open(sys.argv[1]))\n%s' '%s'", asserts, json_path);
+    snprintf(cmd, sizeof cmd, "python3 -c 'import json,sys,math\nd=json.load(open(sys.argv[1]))\n%s' '%s'", asserts,
+             json_path);
     return system(cmd);
 }
 
@@ -48,22 +48,21 @@ static void test_scene_json_roundtrip(void **state)
     fputc('\n', f);
     fclose(f);
     gs_scene_free(&sc);
-    assert_int_equal(python_check(path,
-                                  "assert d[\"name\"] == \"json \\\"quoted\\\"\", d[\"name\"]\n"
-                                  "assert d[\"sim\"][\"seed\"] == 7\n"
-                                  "assert d[\"sim\"][\"dt_s\"] == 0.01\n"
-                                  "assert d[\"sim\"][\"initial_heading_deg\"] == 30\n"
-                                  "assert d[\"sea\"][\"direction_deg\"] == 90\n"
-                                  "assert d[\"sea\"][\"second_order\"] == \"mean\"\n"
-                                  "assert d[\"sea\"][\"first_order\"] is True\n"
-                                  "assert d[\"current\"][\"direction_deg\"] == 45\n"
-                                  "assert d[\"control\"][\"mode\"] == \"schedule\"\n"
-                                  "assert d[\"control\"][\"schedule\"] == [[0, 20], [100, -50]]\n"
-                                  "assert d[\"render\"][\"camera\"] == \"top\"\n"
-                                  "assert d[\"render\"][\"width\"] == 640\n"
-                                  "assert d[\"render\"][\"height\"] == 720\n"
-                                  "assert d[\"vehicle\"][\"float\"][\"mass_kg\"] == 60\n"
-                                  "assert d[\"vehicle\"][\"glider\"][\"rudder_area_m2\"] == 0.035\n"),
+    assert_int_equal(python_check(path, "assert d[\"name\"] == \"json \\\"quoted\\\"\", d[\"name\"]\n"
+                                        "assert d[\"sim\"][\"seed\"] == 7\n"
+                                        "assert d[\"sim\"][\"dt_s\"] == 0.01\n"
+                                        "assert d[\"sim\"][\"initial_heading_deg\"] == 30\n"
+                                        "assert d[\"sea\"][\"direction_deg\"] == 90\n"
+                                        "assert d[\"sea\"][\"second_order\"] == \"mean\"\n"
+                                        "assert d[\"sea\"][\"first_order\"] is True\n"
+                                        "assert d[\"current\"][\"direction_deg\"] == 45\n"
+                                        "assert d[\"control\"][\"mode\"] == \"schedule\"\n"
+                                        "assert d[\"control\"][\"schedule\"] == [[0, 20], [100, -50]]\n"
+                                        "assert d[\"render\"][\"camera\"] == \"top\"\n"
+                                        "assert d[\"render\"][\"width\"] == 640\n"
+                                        "assert d[\"render\"][\"height\"] == 720\n"
+                                        "assert d[\"vehicle\"][\"float\"][\"mass_kg\"] == 60\n"
+                                        "assert d[\"vehicle\"][\"glider\"][\"rudder_area_m2\"] == 0.035\n"),
                      0);
 }
 
@@ -73,7 +72,8 @@ static const char *write_scene_json(const char *name, const char *text)
     static char path[1024];
     gs_scene sc;
     gs_error err;
-    if (scene_test_load(&sc, name, text, NULL, 0, &err)) fail_msg("%s:%d: %s: %s", err.file, err.line, err.key, err.message);
+    if (scene_test_load(&sc, name, text, NULL, 0, &err))
+        fail_msg("%s:%d: %s: %s", err.file, err.line, err.key, err.message);
     snprintf(path, sizeof path, "%s/scene_tests/%s.json", GS_TEST_BINARY_DIR, name);
     FILE *f = fopen(path, "wb");
     assert_non_null(f);
@@ -95,9 +95,10 @@ static void test_control_json_by_mode(void **state)
         "          \"rudder_rate_max_deg_s\", \"sample_period_s\"):\n"
         "    assert k in c and c[k] is None, (k, c)\n";
     char check[2048];
-    const char *p = write_scene_json("ctl_schedule", "sim: {duration_s: 10}\ncontrol: {schedule: [[0, 20], [5, -50]]}\n");
-    snprintf(check, sizeof check, "%sassert c[\"mode\"] == \"schedule\"\nassert c[\"schedule\"] == [[0, 20], [5, -50]]\n",
-             PID_NULL);
+    const char *p =
+        write_scene_json("ctl_schedule", "sim: {duration_s: 10}\ncontrol: {schedule: [[0, 20], [5, -50]]}\n");
+    snprintf(check, sizeof check,
+             "%sassert c[\"mode\"] == \"schedule\"\nassert c[\"schedule\"] == [[0, 20], [5, -50]]\n", PID_NULL);
     assert_int_equal(python_check(p, check), 0);
 
     /* Constant rudder is a one-entry schedule; no control at all, an empty one. */

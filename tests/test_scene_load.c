@@ -31,10 +31,10 @@ static void test_defaults(void **state)
     assert_int_equal(scene_test_load(&sc, "defaults", MINIMAL, NULL, 0, &err), 0);
     assert_string_equal(sc.name, "defaults");
     assert_true(sc.sim.duration_s == 10.0);
-    assert_true(sc.sim.dt_s == 0.01);              /* the sim's default */
+    assert_true(sc.sim.dt_s == 0.01); /* the sim's default */
     assert_true(sc.sim.output_period_s == 0.1);
-    assert_true(sc.sim.seed == 1);                 /* the scene's default seed */
-    assert_true(sc.sim.sea.hs_m == 0.0);           /* calm */
+    assert_true(sc.sim.seed == 1);       /* the scene's default seed */
+    assert_true(sc.sim.sea.hs_m == 0.0); /* calm */
     assert_int_equal(sc.sim.control.mode, GS_CONTROL_SCHEDULE);
     assert_int_equal(sc.sim.control.schedule_len, 0);
     /* The paper vehicle (Table 2 numbers, independent of the YAML path). */
@@ -42,7 +42,7 @@ static void test_defaults(void **state)
     assert_true(sc.sim.vehicle.sg.body.mass_kg == 41.0);
     assert_true(sc.sim.vehicle.umbilical.length_m == 7.0);
     assert_true(sc.sim.vehicle.sg.foil_polar.n > 10);
-    assert_int_equal(sc.render.width, 0);          /* zero = renderer default */
+    assert_int_equal(sc.render.width, 0); /* zero = renderer default */
     gs_render_settings r = gs_render_settings_resolve(&sc.render);
     assert_int_equal(r.width, 1280);
     assert_int_equal(r.height, 720);
@@ -82,8 +82,9 @@ static void test_schedule_and_constant_rudder(void **state)
     gs_scene sc;
     gs_error err;
     assert_int_equal(scene_test_load(&sc, "schedule",
-                                     "sim: {duration_s: 200}\ncontrol:\n  schedule: [[0, 20], [100, -50]]\n",
-                                     NULL, 0, &err), 0);
+                                     "sim: {duration_s: 200}\ncontrol:\n  schedule: [[0, 20], [100, -50]]\n", NULL, 0,
+                                     &err),
+                     0);
     assert_int_equal(sc.sim.control.mode, GS_CONTROL_SCHEDULE);
     assert_int_equal(sc.sim.control.schedule_len, 2);
     assert_true(sc.sim.control.schedule[0].t_s == 0.0);
@@ -96,14 +97,15 @@ static void test_schedule_and_constant_rudder(void **state)
     assert_int_equal(scene_test_load(&sc, "schedule_block",
                                      "sim: {duration_s: 200}\ncontrol:\n  schedule:\n    - [0, 5]\n"
                                      "    - [10.5, -5]\n    - [20, 0]\n",
-                                     NULL, 0, &err), 0);
+                                     NULL, 0, &err),
+                     0);
     assert_int_equal(sc.sim.control.schedule_len, 3);
     assert_true(sc.sim.control.schedule[1].t_s == 10.5);
     gs_scene_free(&sc);
 
     /* rudder_deg is a one-entry schedule from t = 0. */
-    assert_int_equal(scene_test_load(&sc, "rudder", "sim: {duration_s: 1}\ncontrol: {rudder_deg: -7.5}\n",
-                                     NULL, 0, &err), 0);
+    assert_int_equal(
+        scene_test_load(&sc, "rudder", "sim: {duration_s: 1}\ncontrol: {rudder_deg: -7.5}\n", NULL, 0, &err), 0);
     assert_int_equal(sc.sim.control.mode, GS_CONTROL_SCHEDULE);
     assert_int_equal(sc.sim.control.schedule_len, 1);
     assert_true(sc.sim.control.schedule[0].t_s == 0.0);
@@ -117,14 +119,14 @@ static void test_set_overrides(void **state)
     gs_scene sc;
     gs_error err;
     const char *sets[] = {
-        "sim.duration_s=20",                      /* number over a file value */
-        "control.schedule=[[0,10],[5,-10]]",      /* a YAML list */
-        "vehicle.glider.foil_stop_deg=20",        /* nested, section absent in the file */
-        "sea.hs_m=1.25",                          /* section absent in the file */
+        "sim.duration_s=20",                 /* number over a file value */
+        "control.schedule=[[0,10],[5,-10]]", /* a YAML list */
+        "vehicle.glider.foil_stop_deg=20",   /* nested, section absent in the file */
+        "sea.hs_m=1.25",                     /* section absent in the file */
         "sea.peak_period_s=7.48",
         "render.camera=top",
         "sim.seed=42",
-        "sim.seed=43",                            /* later wins */
+        "sim.seed=43", /* later wins */
     };
     assert_int_equal(scene_test_load(&sc, "sets", "sim: {duration_s: 100}\n", sets, 8, &err), 0);
     assert_true(sc.sim.duration_s == 20.0);
@@ -160,7 +162,7 @@ static void test_set_overrides(void **state)
 static void test_shipped_scenes(void **state)
 {
     (void)state;
-    static const char *const names[] = {"turning_A", "turning_B", "turning_C", "turning_D", "heading_A",
+    static const char *const names[] = {"turning_A", "turning_B", "turning_C", "turning_D",     "heading_A",
                                         "heading_B", "heading_C", "heading_D", "longitudinal_A"};
     for (int i = 0; i < 9; i++) {
         char path[256];
@@ -184,8 +186,10 @@ static void test_shipped_scenes(void **state)
         assert_double_equal(sc.sim.sea.direction_rad, PI, 1e-15);
         assert_true(sc.sim.initial_heading_rad == 0.0);
         assert_true(sc.sim.current.speed_m_s == (cond == 'C' || cond == 'D' ? 0.1 : 0.0));
-        if (cond == 'D') assert_double_equal(sc.sim.current.direction_rad, PI / 2, 1e-15);
-        else assert_true(sc.sim.current.direction_rad == 0.0);
+        if (cond == 'D')
+            assert_double_equal(sc.sim.current.direction_rad, PI / 2, 1e-15);
+        else
+            assert_true(sc.sim.current.direction_rad == 0.0);
         if (names[i][0] == 'h') {
             assert_int_equal(sc.sim.control.mode, GS_CONTROL_HEADING_PID);
             assert_double_equal(sc.sim.control.heading_target_rad, 20 * PI / 180, 1e-15);
@@ -225,11 +229,11 @@ static void test_paths_relative_to_scene(void **state)
     fclose(f);
     gs_scene sc;
     gs_error err;
-    int rc = scene_test_load(&sc, "rel_scene", "sim: {duration_s: 1}\nvehicle: {file: rel_vehicle.yaml}\n",
-                             NULL, 0, &err);
+    int rc =
+        scene_test_load(&sc, "rel_scene", "sim: {duration_s: 1}\nvehicle: {file: rel_vehicle.yaml}\n", NULL, 0, &err);
     if (rc) fail_msg("%s:%d: %s: %s", err.file, err.line, err.key, err.message);
     assert_true(sc.sim.vehicle.sg.body.mass_kg == 50.0);
-    assert_true(sc.sim.vehicle.sf.body.mass_kg == 60.0);   /* not in the file: paper value */
+    assert_true(sc.sim.vehicle.sf.body.mass_kg == 60.0); /* not in the file: paper value */
     assert_int_equal(sc.sim.vehicle.sg.foil_polar.n, 3);
     assert_non_null(strstr(sc.polar_file, "scene_tests/rel_polar.csv"));
     gs_scene_free(&sc);
@@ -275,7 +279,7 @@ static void write_text(const char *name, const char *text)
 static void test_rao_file(void **state)
 {
     (void)state;
-    scene_test_write("rao_dir_marker", "");     /* makes the folder */
+    scene_test_write("rao_dir_marker", ""); /* makes the folder */
     write_text("tiny.3", "  6.0  180.0  1  0.5  90.0  0.0  0.5\n  6.0  180.0  3  1.2   0.0  1.2  0.0\n");
     gs_scene sc;
     gs_error err;
@@ -291,8 +295,8 @@ static void test_rao_file(void **state)
 
     /* A bad record is reported in the RAO file, with its line. */
     write_text("tiny_bad.3", "6.0 180.0 1 0.5 90.0 0.0 0.5\n6.0 180.0 3 oops\n");
-    assert_int_equal(scene_test_load(&sc, "rao_bad", "sim: {duration_s: 1}\nsea: {rao_file: tiny_bad.3}\n", NULL,
-                                     0, &err), -1);
+    assert_int_equal(
+        scene_test_load(&sc, "rao_bad", "sim: {duration_s: 1}\nsea: {rao_file: tiny_bad.3}\n", NULL, 0, &err), -1);
     assert_int_equal(err.kind, GS_ERR_INPUT);
     assert_non_null(strstr(err.file, "tiny_bad.3"));
     assert_int_equal(err.line, 2);
@@ -304,7 +308,10 @@ static void test_rao_file(void **state)
 static void test_render_span_edges(void **state)
 {
     (void)state;
-    static const struct { const char *text; double fps, start, end; } ok[] = {
+    static const struct {
+        const char *text;
+        double fps, start, end;
+    } ok[] = {
         {"sim: {duration_s: 10}\nrender: {fps: 25.0, start_s: 2.5, end_s: 10}\n", 25, 2.5, 10},
         {"sim: {duration_s: 10}\nrender: {start_s: 9.5}\n", 0, 9.5, 0},
         {"sim: {duration_s: 10}\nrender: {end_s: 0.5, fps: 2}\n", 2, 0, 0.5},

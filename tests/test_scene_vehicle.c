@@ -14,23 +14,30 @@
 #include "../scene/vehicle_file.h"
 #include "../sim/vehicle.h"
 
-#define SAME(field)                                                                               \
-    do {                                                                                          \
-        if (got.field != want.field)                                                              \
-            fail_msg("%s: file %.17g, gs_vehicle_paper() %.17g", #field, (double)got.field,        \
-                     (double)want.field);                                                         \
+#define SAME(field)                                                                                                    \
+    do {                                                                                                               \
+        if (got.field != want.field)                                                                                   \
+            fail_msg("%s: file %.17g, gs_vehicle_paper() %.17g", #field, (double)got.field, (double)want.field);       \
     } while (0)
 /* Angles go through degrees in the file: equal to rounding. */
-#define CLOSE(field)                                                                              \
-    do {                                                                                          \
-        if (fabs(got.field - want.field) > 1e-15)                                                 \
-            fail_msg("%s: file %.17g, gs_vehicle_paper() %.17g", #field, got.field, want.field);  \
+#define CLOSE(field)                                                                                                   \
+    do {                                                                                                               \
+        if (fabs(got.field - want.field) > 1e-15)                                                                      \
+            fail_msg("%s: file %.17g, gs_vehicle_paper() %.17g", #field, got.field, want.field);                       \
     } while (0)
 
-#define SAME_BODY(b)                                                                              \
-    SAME(b.mass_kg); SAME(b.izz_kg_m2); SAME(b.added_mass_surge_kg); SAME(b.added_mass_sway_kg);  \
-    SAME(b.added_mass_heave_kg); SAME(b.added_inertia_yaw_kg_m2); SAME(b.drag_surge_kg_m);        \
-    SAME(b.drag_sway_kg_m); SAME(b.drag_heave_kg_m); SAME(b.drag_yaw_kg_m2); SAME(b.length_m);    \
+#define SAME_BODY(b)                                                                                                   \
+    SAME(b.mass_kg);                                                                                                   \
+    SAME(b.izz_kg_m2);                                                                                                 \
+    SAME(b.added_mass_surge_kg);                                                                                       \
+    SAME(b.added_mass_sway_kg);                                                                                        \
+    SAME(b.added_mass_heave_kg);                                                                                       \
+    SAME(b.added_inertia_yaw_kg_m2);                                                                                   \
+    SAME(b.drag_surge_kg_m);                                                                                           \
+    SAME(b.drag_sway_kg_m);                                                                                            \
+    SAME(b.drag_heave_kg_m);                                                                                           \
+    SAME(b.drag_yaw_kg_m2);                                                                                            \
+    SAME(b.length_m);                                                                                                  \
     SAME(b.beam_m)
 
 static void test_file_equals_paper(void **state)
@@ -95,12 +102,12 @@ static void test_spot_values(void **state)
     assert_true(vv.v.umbilical.stiffness_n_m == 5e5);
     assert_true(vv.v.umbilical.length_m == 7.0);
     const gs_polar *p = &vv.v.sg.foil_polar;
-    assert_int_equal(p->n, 28 + 31);           /* 0..27 by 1, 30..180 by 5 */
-    assert_true(p->cl[9] == 0.8527);           /* 9 deg, Re 1.6e5, just before stall */
-    assert_true(p->cl[10] == 0.1325);          /* 10 deg: the stall cliff */
+    assert_int_equal(p->n, 28 + 31);  /* 0..27 by 1, 30..180 by 5 */
+    assert_true(p->cl[9] == 0.8527);  /* 9 deg, Re 1.6e5, just before stall */
+    assert_true(p->cl[10] == 0.1325); /* 10 deg: the stall cliff */
     for (int i = 0; i < p->n; i++)
         if (fabs(p->alpha_rad[i] - 145 * 3.14159265358979323846 / 180) < 1e-9) assert_true(p->cl[i] == -0.91);
-    assert_true(p->cd[p->n - 1] == 0.025);     /* 180 deg */
+    assert_true(p->cd[p->n - 1] == 0.025); /* 180 deg */
 }
 
 int main(void)

@@ -15,7 +15,8 @@
 
 static gs_sim_desc turning(uint64_t seed)
 {
-    gs_sim_desc d = {.duration_s = 15.0, .seed = seed,
+    gs_sim_desc d = {.duration_s = 15.0,
+                     .seed = seed,
                      .sea = {.hs_m = 1.25, .peak_frequency_rad_s = 0.84, .spreading_s = 3.0},
                      .current = {.speed_m_s = 0.1, .direction_rad = GS_PI / 2}};
     d.control.schedule_len = 2;
@@ -56,12 +57,12 @@ static void test_too_long_step_is_refused(void **state)
 {
     (void)state;
     gs_sim_desc d = turning(1);
-    d.dt_s = 0.05;                      /* omega dt = 138 rad/s x 0.05 s = 6.9 > 2.8 */
+    d.dt_s = 0.05; /* omega dt = 138 rad/s x 0.05 s = 6.9 > 2.8 */
     gs_error err;
     assert_null(gs_sim_make(&d, &err));
     assert_string_equal(err.key, "sim.dt_s");
     assert_non_null(strstr(err.message, "sim.dt_s < 0.02"));
-    d.dt_s = 0.02;                      /* 2.77: allowed */
+    d.dt_s = 0.02; /* 2.77: allowed */
     gs_sim *s = gs_sim_make(&d, &err);
     assert_non_null(s);
     gs_sim_free(s);

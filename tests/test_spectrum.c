@@ -30,10 +30,13 @@ static void test_peak_location_and_value(void **state)
     double best = 0.0, wbest = 0.0;
     for (double w = 0.5; w < 2.0; w += 1e-4) {
         double s = gs_jonswap_density(w, 0.5, 1.0, 3.3);
-        if (s > best) { best = s; wbest = w; }
+        if (s > best) {
+            best = s;
+            wbest = w;
+        }
     }
     assert_true(fabs(wbest - 1.0) < 0.01);
-    assert_true(fabs(best - 0.04851) / 0.04851 < 0.01);   /* physics notes (a) table */
+    assert_true(fabs(best - 0.04851) / 0.04851 < 0.01); /* physics notes (a) table */
     assert_true(fabs(gs_jonswap_density(0.84, 1.25, 0.84, 3.3) - 0.3609) / 0.3609 < 0.01);
     assert_true(fabs(gs_jonswap_t1_s(1.0) - 5.2422) < 1e-3);
 }

@@ -82,10 +82,8 @@ static void test_heading_control(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_longitudinal_speed),
-        cmocka_unit_test(test_table6),
-        cmocka_unit_test(test_radius_and_speed_ratio),
-        cmocka_unit_test(test_current_drift),
+        cmocka_unit_test(test_longitudinal_speed),     cmocka_unit_test(test_table6),
+        cmocka_unit_test(test_radius_and_speed_ratio), cmocka_unit_test(test_current_drift),
         cmocka_unit_test(test_heading_control),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

@@ -14,8 +14,8 @@
 
 static gs_wave_field make(double hs, double wp, int n, uint64_t seed, double spread)
 {
-    gs_sea_desc d = {.hs_m = hs, .peak_frequency_rad_s = wp, .components = n,
-                     .direction_rad = 30.0 * GS_DEG, .spreading_s = spread};
+    gs_sea_desc d = {
+        .hs_m = hs, .peak_frequency_rad_s = wp, .components = n, .direction_rad = 30.0 * GS_DEG, .spreading_s = spread};
     gs_wave_field wf;
     gs_error err;
     assert_int_equal(gs_wave_field_make(&wf, &d, seed, &err), 0);
@@ -65,9 +65,11 @@ static void test_batch_equals_point(void **state)
     double h = 1e-4;
     for (int i = 0; i < 50; i += 7) {
         double fx = (gs_wave_field_elevation(&wf, x[i] + h, y[i], 12.34) -
-                     gs_wave_field_elevation(&wf, x[i] - h, y[i], 12.34)) / (2 * h);
+                     gs_wave_field_elevation(&wf, x[i] - h, y[i], 12.34)) /
+                    (2 * h);
         double fy = (gs_wave_field_elevation(&wf, x[i], y[i] + h, 12.34) -
-                     gs_wave_field_elevation(&wf, x[i], y[i] - h, 12.34)) / (2 * h);
+                     gs_wave_field_elevation(&wf, x[i], y[i] - h, 12.34)) /
+                    (2 * h);
         assert_true(fabs(fx - dx[i]) < 1e-6);
         assert_true(fabs(fy - dy[i]) < 1e-6);
     }
@@ -82,7 +84,8 @@ static void test_kinematics_linear_theory(void **state)
     gs_wave_kinematics k, kp, km;
     gs_wave_field_kinematics(&wf, 3.0, -2.0, 0.0, t, &k);
     /* at the surface w_down = -d(eta)/dt and p = rho g eta */
-    double deta = (gs_wave_field_elevation(&wf, 3.0, -2.0, t + h) - gs_wave_field_elevation(&wf, 3.0, -2.0, t - h)) / (2 * h);
+    double deta =
+        (gs_wave_field_elevation(&wf, 3.0, -2.0, t + h) - gs_wave_field_elevation(&wf, 3.0, -2.0, t - h)) / (2 * h);
     assert_true(fabs(k.vel_m_s[2] + deta) < 1e-6);
     assert_true(fabs(k.pressure_pa - GS_RHO_KG_M3 * GS_G_M_S2 * gs_wave_field_elevation(&wf, 3.0, -2.0, t)) < 1e-6);
     /* acceleration is the time derivative of velocity */
@@ -101,7 +104,8 @@ static void test_seed_decides(void **state)
     gs_wave_field a = make(0.5, 1.0, 128, 11, 2.0), b = make(0.5, 1.0, 128, 11, 2.0), c = make(0.5, 1.0, 128, 12, 2.0);
     int differ = 0;
     for (int i = 0; i < 128; i++) {
-        assert_true(a.phase_rad[i] == b.phase_rad[i] && a.omega_rad_s[i] == b.omega_rad_s[i] && a.dir_rad[i] == b.dir_rad[i]);
+        assert_true(a.phase_rad[i] == b.phase_rad[i] && a.omega_rad_s[i] == b.omega_rad_s[i] &&
+                    a.dir_rad[i] == b.dir_rad[i]);
         differ += a.phase_rad[i] != c.phase_rad[i];
     }
     assert_true(differ > 120);
