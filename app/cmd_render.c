@@ -41,7 +41,7 @@ static const gs_cli_desc RENDER_CLI = {
                "outputs DIR/timeseries.csv and DIR/summary.json (as `glidesim run`).",
     .details = "Frame size, rate and camera come from the scene's render: section, e.g.\n"
                "  --set render.width=1920 --set render.height=1080 --set render.fps=30\n"
-               "  --set render.camera=side     (follow | side | top | underwater)\n"
+               "  --set render.camera=side     (follow | side | top | underwater | umbilical)\n"
                "  --set render.layout=figure   (3D view + live trajectory, heading, tension panels)\n"
                "Frames are sampled from the simulation at the video rate; same scene and seed\n"
                "give bit-identical frames. See docs/render.md.",

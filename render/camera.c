@@ -6,7 +6,7 @@
 #include "../sim/constants.h"
 #include "camera.h"
 
-static const char *const KIND_NAMES[] = {"follow", "side", "top", "underwater"};
+static const char *const KIND_NAMES[GS_CAMERA_KIND_COUNT] = {"follow", "side", "top", "underwater", "umbilical"};
 
 int gs_camera_kind_parse(const char *name, gs_camera_kind *out)
 {
@@ -14,7 +14,7 @@ int gs_camera_kind_parse(const char *name, gs_camera_kind *out)
         *out = GS_CAMERA_FOLLOW;
         return 0;
     }
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < GS_CAMERA_KIND_COUNT; i++)
         if (!strcmp(name, KIND_NAMES[i])) {
             *out = (gs_camera_kind)i;
             return 0;
@@ -24,7 +24,7 @@ int gs_camera_kind_parse(const char *name, gs_camera_kind *out)
 
 const char *gs_camera_kind_name(gs_camera_kind kind)
 {
-    return (int)kind >= 0 && (int)kind < 4 ? KIND_NAMES[kind] : "?";
+    return (int)kind >= 0 && (int)kind < GS_CAMERA_KIND_COUNT ? KIND_NAMES[kind] : "?";
 }
 
 void gs_ned_to_gl(double n, double e, double d, double out[3])
@@ -56,6 +56,12 @@ static void kind_defaults(gs_camera_kind k, double *dist, double *elev, double *
             *azim = 125;
             *fov = 55;
             break;
+        case GS_CAMERA_UMBILICAL:
+            *dist = 0; /* from the cable's length, in gs_camera_init */
+            *elev = -4;
+            *azim = 90;
+            *fov = 40;
+            break;
         default:
             *dist = 17;
             *elev = 22;
@@ -63,6 +69,24 @@ static void kind_defaults(gs_camera_kind k, double *dist, double *elev, double *
             *fov = 45;
             break;
     }
+}
+
+/* Every point of a cable of length L (stretched by at most 10 %) between
+ * ends a and b satisfies |p - a| + |p - b| <= 1.1 L, so it lies within
+ * 0.55 L of the ends' midpoint, whatever its shape; the attachments sit
+ * within 0.35 m of the bodies' reference points, and the bodies' meshes
+ * (float with mast, glider with foils) reach 1.35 m from them. */
+double gs_camera_umbilical_radius_m(double cable_length_m) { return 0.55 * cable_length_m + 1.35; }
+
+/* Default distance of the umbilical camera: a sphere of radius R seen from
+ * distance d subtends a cone of half-angle asin(R / d), so it fits the
+ * narrower of the two fields of view when d = R / sin(fov / 2). */
+static double umbilical_distance(const gs_camera_desc *d, double aspect)
+{
+    double half_v = 0.5 * d->fov_deg * GS_DEG;
+    double half_h = atan(tan(half_v) * aspect);
+    double half = half_v < half_h ? half_v : half_h;
+    return gs_camera_umbilical_radius_m(d->cable_length_m) / sin(half);
 }
 
 void gs_camera_init(gs_camera *cam, const gs_camera_desc *desc, int width, int height)
@@ -76,7 +100,9 @@ void gs_camera_init(gs_camera *cam, const gs_camera_desc *desc, int width, int h
     if (cam->desc.azimuth_deg == 0) cam->desc.azimuth_deg = a;
     if (cam->desc.fov_deg <= 0) cam->desc.fov_deg = f;
     if (cam->desc.heading_tau_s <= 0) cam->desc.heading_tau_s = 4.0;
+    if (cam->desc.cable_length_m <= 0) cam->desc.cable_length_m = 7.0;
     cam->aspect = height > 0 ? (double)width / height : 1.0;
+    if (cam->desc.distance_m <= 0) cam->desc.distance_m = umbilical_distance(&cam->desc, cam->aspect);
 }
 
 void gs_camera_reset(gs_camera *cam) { cam->have_heading = 0; }
@@ -112,6 +138,7 @@ void gs_camera_update(gs_camera *cam, const gs_sample *s)
     switch (cam->desc.kind) {
         case GS_CAMERA_SIDE:
         case GS_CAMERA_UNDERWATER:
+        case GS_CAMERA_UMBILICAL:
             /* the vertical plane between float and glider */
             tn = 0.5 * (s->sf.north_m + s->sg.north_m);
             te = 0.5 * (s->sf.east_m + s->sg.east_m);
@@ -134,6 +161,10 @@ void gs_camera_update(gs_camera *cam, const gs_sample *s)
     double en = tn + dist * cos(el) * cos(bearing);
     double ee = te + dist * cos(el) * sin(bearing);
     double ed = td - dist * sin(el);
+    /* the umbilical view is an underwater one: keep the eye below the wave
+     * troughs of a rough sea (moving it down only lengthens the distance to
+     * the target, so the framing still holds) */
+    if (cam->desc.kind == GS_CAMERA_UMBILICAL && ed < 2.0) ed = 2.0;
     gs_ned_to_gl(tn, te, td, cam->target_gl);
     gs_ned_to_gl(en, ee, ed, cam->eye_gl);
 

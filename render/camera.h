@@ -1,4 +1,4 @@
-/* camera: the four scene cameras (follow, side, top, underwater) as a
+/* camera: the scene cameras (follow, side, top, underwater, umbilical) as a
  * position and orientation computed from the simulated state, and the view
  * and projection matrices (cglm) used to draw and to project points (tests
  * find the float on screen with the same matrices).
@@ -16,17 +16,21 @@ typedef enum gs_camera_kind {
     GS_CAMERA_FOLLOW = 0,
     GS_CAMERA_SIDE,
     GS_CAMERA_TOP,
-    GS_CAMERA_UNDERWATER
+    GS_CAMERA_UNDERWATER,
+    GS_CAMERA_UMBILICAL, /* beam-on, under water, the whole cable in frame */
+    GS_CAMERA_KIND_COUNT
 } gs_camera_kind;
 
 typedef struct gs_camera_desc {
     gs_camera_kind kind;
-    double distance_m;    /* 0 -> the kind's default */
-    double elevation_deg; /* 0 -> default; negative looks up from below */
-    double azimuth_deg;   /* 0 -> default; bearing of the camera from the target,
-                             relative to the float's (smoothed) heading */
-    double fov_deg;       /* vertical field of view; 0 -> default */
-    double heading_tau_s; /* smoothing of the heading the camera follows; 0 -> 4 */
+    double distance_m;     /* 0 -> the kind's default */
+    double elevation_deg;  /* 0 -> default; negative looks up from below */
+    double azimuth_deg;    /* 0 -> default; bearing of the camera from the target,
+                              relative to the float's (smoothed) heading */
+    double fov_deg;        /* vertical field of view; 0 -> default */
+    double heading_tau_s;  /* smoothing of the heading the camera follows; 0 -> 4 */
+    double cable_length_m; /* umbilical camera: unstretched cable length it must
+                              frame whatever the cable's shape; 0 -> 7 */
 } gs_camera_desc;
 
 typedef struct gs_camera {
@@ -42,10 +46,14 @@ typedef struct gs_camera {
     double heading_rad, last_t_s;
 } gs_camera;
 
-/* Parses follow | side | top | underwater; -1 if unknown. */
+/* Parses follow | side | top | underwater | umbilical; -1 if unknown. */
 int gs_camera_kind_parse(const char *name, gs_camera_kind *out);
 const char *gs_camera_kind_name(gs_camera_kind kind);
 void gs_camera_init(gs_camera *cam, const gs_camera_desc *desc, int width, int height);
+/* The umbilical camera's framing: every point within this distance of the
+ * float-glider midpoint is in the frame at the default distance (see
+ * camera.c). */
+double gs_camera_umbilical_radius_m(double cable_length_m);
 /* Forgets the smoothed heading (the next update starts from the sample's). */
 void gs_camera_reset(gs_camera *cam);
 /* Places the camera for the state s (frames in increasing time). */

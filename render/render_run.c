@@ -29,7 +29,7 @@ int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc
                             d->height);
     if (gs_camera_kind_parse(rs->camera, &d->camera.kind) != 0)
         return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.camera",
-                            "unknown camera '%s' (follow, side, top, underwater)", rs->camera);
+                            "unknown camera '%s' (follow, side, top, underwater, umbilical)", rs->camera);
     if (gs_gl_backend_parse(rs->backend, &d->backend) != 0)
         return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.backend", "unknown backend '%s' (osmesa, egl)",
                             rs->backend);

@@ -99,7 +99,9 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
     gs_gl_context_desc cd = {.backend = desc->backend, .width = 16, .height = 16};
     if (!(r->ctx = gs_gl_context_make(&cd, err))) goto fail;
     if (gs_scene_gl_make(&r->gl, &r->sea, sun_el, sun_az, err) != 0 || make_fbos(r, err) != 0) goto fail;
-    gs_camera_init(&r->cam, &desc->camera, desc->width, desc->height);
+    gs_camera_desc cd_cam = desc->camera;
+    if (cd_cam.cable_length_m <= 0) cd_cam.cable_length_m = r->vehicle.umbilical.length_m;
+    gs_camera_init(&r->cam, &cd_cam, desc->width, desc->height);
     if (desc->hud >= 0) {
         gs_hud_desc hd = {.width = desc->width,
                           .height = desc->height,

@@ -58,7 +58,7 @@
 static const char *const DRIFT_MODES[] = {"newman", "mean", "off", NULL};
 /* Same order as gs_current_profile. */
 static const char *const PROFILES[] = {"power_law", "uniform", NULL};
-static const char *const CAMERAS[] = {"follow", "side", "top", "underwater", NULL};
+static const char *const CAMERAS[] = {"follow", "side", "top", "underwater", "umbilical", NULL};
 static const char *const BACKENDS[] = {"osmesa", "egl", NULL};
 static const char *const LAYOUTS[] = {"plain", "figure", NULL};
 

@@ -13,7 +13,7 @@
 typedef struct gs_render_settings {
     int width, height;           /* 0 -> 1280 x 720; must be even */
     double fps;                  /* 0 -> 30 */
-    char camera[32];             /* follow | side | top | underwater; "" -> follow */
+    char camera[32];             /* follow | side | top | underwater | umbilical; "" -> follow */
     double camera_distance_m;    /* 0 -> the camera's own default */
     double camera_elevation_deg; /* 0 -> default */
     double camera_azimuth_deg;   /* 0 -> default (relative to the float's heading for follow) */

@@ -7,6 +7,8 @@
 if(TARGET gs_render)
   pkg_check_modules(GS_RENDER_TEST_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
   gs_add_test(test_render_sea SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_sea.c LIBS gs_render)
+  # the umbilical camera's framing, from the camera matrices (no GL)
+  gs_add_test(test_render_camera SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_camera.c LIBS gs_render)
   gs_add_test(test_render_frame SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_frame.c LIBS gs_render)
   # Mesa and LLVM keep some allocations for the life of the process
   set_property(TEST test_render_frame APPEND PROPERTY ENVIRONMENT

@@ -45,7 +45,7 @@ static const bad_case CASES[] = {
     {"bad_bool", OK_SIM "sea:\n  diffraction: maybe\n", NULL, 4, "sea.diffraction",
      "expected true or false, got the string 'maybe'"},
     {"bad_choice", OK_SIM "render:\n  camera: drone\n", NULL, 4, "render.camera",
-     "must be one of follow|side|top|underwater"},
+     "must be one of follow|side|top|underwater|umbilical"},
     {"section_is_scalar", OK_SIM "sea: 3\n", NULL, 3, "sea", "expected a section of keys, got the number 3"},
     /* the YAML type is named as YAML has it: a number is not "a string" */
     {"schedule_number", "sim: {duration_s: 10}\ncontrol:\n  schedule: 20\n", NULL, 3, "control.schedule",
