@@ -32,6 +32,7 @@ enable_testing()
 
 add_subdirectory(sim)
 add_subdirectory(scene)
+add_subdirectory(analysis)
 if(EXISTS ${PROJECT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
 endif()
