@@ -42,7 +42,7 @@ typedef struct gs_cable_events {
     double slack_total_s, slack_longest_s;
     double slack_fraction; /* of steps */
     size_t n_snaps;
-    gs_snap_event *snaps; /* malloc'd */
+    gs_snap_event *snaps;    /* malloc'd */
     double snap_threshold_n; /* as used */
 } gs_cable_events;
 

@@ -22,9 +22,9 @@
 size_t gs_extremes_peaks(const double *x, size_t n, double level, double *peaks, size_t *idx);
 
 typedef struct gs_weibull {
-    double shape;  /* k */
-    double scale;  /* lambda, in the unit of the data */
-    size_t n;      /* samples fitted (the positive ones) */
+    double shape; /* k */
+    double scale; /* lambda, in the unit of the data */
+    size_t n;     /* samples fitted (the positive ones) */
 } gs_weibull;
 
 /* Maximum-likelihood fit of y[0..n) (values <= 0 are left out). Returns 0,
@@ -40,12 +40,12 @@ double gs_weibull_exceedance(const gs_weibull *w, double y);
 double gs_weibull_mpm(const gs_weibull *w, double n_peaks);
 
 typedef struct gs_extreme_estimate {
-    double mean;          /* of the series: the crossing level */
-    size_t n_peaks;       /* in the record */
-    double peak_rate_hz;  /* peaks per second of record */
-    gs_weibull fit;       /* of peak - mean */
-    double mpm;           /* most probable maximum over the duration asked */
-    double max_observed;  /* largest value of the record */
+    double mean;         /* of the series: the crossing level */
+    size_t n_peaks;      /* in the record */
+    double peak_rate_hz; /* peaks per second of record */
+    gs_weibull fit;      /* of peak - mean */
+    double mpm;          /* most probable maximum over the duration asked */
+    double max_observed; /* largest value of the record */
 } gs_extreme_estimate;
 
 /* Peaks of x (sampled at dt_s) above its mean, the fit, and the most

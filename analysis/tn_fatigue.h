@@ -14,9 +14,9 @@
 #include "rainflow.h"
 
 /* API RP 2SK six/multi-strand wire rope */
-#define GS_TN_WIRE_ROPE_M        4.09
-#define GS_TN_WIRE_ROPE_LOGK_0   3.20
-#define GS_TN_WIRE_ROPE_LOGK_LM  (-2.79)
+#define GS_TN_WIRE_ROPE_M       4.09
+#define GS_TN_WIRE_ROPE_LOGK_0  3.20
+#define GS_TN_WIRE_ROPE_LOGK_LM (-2.79)
 /* reference break load when the scene gives none: a 6 mm 6x7 fibre-core
  * rope of grade 1770, API Spec 9A / ISO 10425, Table C.1 */
 #define GS_TN_DEFAULT_BREAK_LOAD_N 21.2e3

@@ -194,9 +194,8 @@ static void test_summary(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_tn_closed_form), cmocka_unit_test(test_tn_default),
-        cmocka_unit_test(test_events),         cmocka_unit_test(test_bend_radius),
-        cmocka_unit_test(test_summary),
+        cmocka_unit_test(test_tn_closed_form), cmocka_unit_test(test_tn_default), cmocka_unit_test(test_events),
+        cmocka_unit_test(test_bend_radius),    cmocka_unit_test(test_summary),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

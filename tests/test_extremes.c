@@ -124,7 +124,7 @@ static void test_narrow_band_process(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_rayleigh_fit_and_mpm),  cmocka_unit_test(test_weibull_other_shape),
+        cmocka_unit_test(test_rayleigh_fit_and_mpm),   cmocka_unit_test(test_weibull_other_shape),
         cmocka_unit_test(test_fit_refuses_too_little), cmocka_unit_test(test_peaks),
         cmocka_unit_test(test_narrow_band_process),
     };

@@ -13,7 +13,10 @@
 #include "rainflow.h"
 
 /* cycles with range in [r - 1e-9, r + 1e-9) */
-static double at(const gs_rainflow_cycle *c, size_t n, double r) { return gs_rainflow_cycles_in(c, n, r - 1e-9, r + 1e-9); }
+static double at(const gs_rainflow_cycle *c, size_t n, double r)
+{
+    return gs_rainflow_cycles_in(c, n, r - 1e-9, r + 1e-9);
+}
 
 static double total(const gs_rainflow_cycle *c, size_t n) { return gs_rainflow_cycles_in(c, n, 0, INFINITY); }
 
