@@ -18,5 +18,6 @@ int gs_cmd_hash(int argc, char **argv);     /* app/cmd_hash.c */
 int gs_cmd_compare(int argc, char **argv);  /* app/cmd_compare.c */
 int gs_cmd_golden(int argc, char **argv);   /* app/cmd_golden.c */
 int gs_cmd_validate(int argc, char **argv); /* app/cmd_validate.c */
+int gs_cmd_keys(int argc, char **argv);     /* app/cmd_keys.c */
 
 #endif

@@ -10,6 +10,7 @@
 
 #include "../sim/constants.h"
 #include "../sim/control.h"
+#include "key_docs.h"
 
 int gs_key_error(gs_error *err, const gs_ynode *n, const char *key, const char *fmt, ...)
 {
@@ -168,9 +169,14 @@ int gs_key_range(const gs_ynode *n, const char *key, double v, double min, doubl
     if (min == 0 && max == 0) return 0;
     int lo_bad = (flags & GS_KEY_MIN_OPEN) ? v <= min : v < min;
     int hi_bad = (flags & GS_KEY_MAX_OPEN) ? v >= max : v > max;
-    if (lo_bad || hi_bad)
-        return gs_key_error(err, n, key, "must be in %c%g, %g%c, got %.10g", (flags & GS_KEY_MIN_OPEN) ? '(' : '[', min,
-                            max, (flags & GS_KEY_MAX_OPEN) ? ')' : ']', v);
+    if (lo_bad || hi_bad) {
+        /* The ends written as docs/scenes.md writes them (key_docs.c). */
+        char lo[64], hi[64];
+        gs_key_number_text(min, 0, lo, sizeof lo);
+        gs_key_number_text(max, 0, hi, sizeof hi);
+        return gs_key_error(err, n, key, "must be in %c%s, %s%c, got %.10g", (flags & GS_KEY_MIN_OPEN) ? '(' : '[', lo,
+                            hi, (flags & GS_KEY_MAX_OPEN) ? ')' : ']', v);
+    }
     return 0;
 }
 

@@ -116,6 +116,12 @@ int gs_vehicle_load_polar(gs_vehicle_values *vv, gs_error *err)
     return 0;
 }
 
+gs_keys_desc gs_vehicle_keys(gs_vehicle_values *vv)
+{
+    gs_keys_desc d = {VEHICLE_KEYS, N_VEHICLE_KEYS - 1, "", vv};
+    return d;
+}
+
 void gs_vehicle_write_json_members(const gs_vehicle_values *vv, gs_json *j)
 {
     gs_keys_desc d = {VEHICLE_KEYS, N_VEHICLE_KEYS - 1, "", (void *)vv};

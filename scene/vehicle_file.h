@@ -9,6 +9,7 @@
 #include "../sim/vehicle.h"
 #include "file_ref.h"
 #include "json_write.h"
+#include "keys.h"
 #include "ytree.h"
 
 typedef struct gs_vehicle_values {
@@ -24,6 +25,8 @@ int gs_vehicle_apply_overrides(gs_vehicle_values *vv, const gs_ynode *section, g
 /* Loads vv->polar_file into the glider's polar, if set. Errors say where
  * the polar was named (vv->polar_ref) as well as what is wrong. */
 int gs_vehicle_load_polar(gs_vehicle_values *vv, gs_error *err);
+/* The vehicle file's key table bound to vv (for docs checks and listings). */
+gs_keys_desc gs_vehicle_keys(gs_vehicle_values *vv);
 /* The float/glider/umbilical members as JSON (file units). */
 void gs_vehicle_write_json_members(const gs_vehicle_values *vv, gs_json *j);
 
