@@ -17,6 +17,7 @@
 #include "../sim/record.h"
 #include "../sim/vehicle.h"
 #include "../sim/wave_field.h"
+#include "cable_shape.h"
 #include "camera.h"
 #include "gl_context.h"
 #include "sea_mesh.h"
@@ -52,6 +53,13 @@ int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *
  * while this frame is rasterized (the frames are identical either way). */
 int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, const gs_sample *next,
                             uint8_t *rgba, gs_error *err);
+/* The umbilical as its model simulated it (issue 8): the frames that
+ * follow draw a smooth tube through c's nodes, each segment coloured by its
+ * own tension (slack segments dashed), until the next call. NULL, or a
+ * frame without nodes, gives the spring model's drawing (straight when
+ * taut, a bow of the cable's length when slack), the default. The renderer
+ * keeps a copy. 0, or -1 with err. */
+int gs_renderer_set_cable(gs_renderer *r, const gs_cable_frame *c, gs_error *err);
 /* The camera as placed for the last frame (for projecting points). */
 const gs_camera *gs_renderer_camera(const gs_renderer *r);
 /* Forget camera smoothing and the trail (start of a new sequence). */

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "../sim/constants.h"
+#include "cable_shape.h"
 #include "gl_util.h"
 #include "hud.h"
 #include "render.h"
@@ -36,6 +37,13 @@ struct gs_renderer {
     int trail_n;
     double trail_last_t_s;
     float *trail_gl;
+    /* the umbilical: the simulated cable when set (else the spring's
+     * drawing), the tube's centre line and pieces */
+    gs_cable_frame cable;
+    double *line_ned;
+    float (*tube_centre)[3];
+    gs_tube_piece *tube_pieces;
+    int tube_cap_rings, tube_cap_pieces;
 };
 
 static int make_fbos(gs_renderer *r, gs_error *err)
@@ -137,6 +145,10 @@ void gs_renderer_free(gs_renderer *r)
     gs_sea_mesh_free(&r->sea_next);
     free(r->readback);
     free(r->trail_gl);
+    gs_cable_frame_free(&r->cable);
+    free(r->line_ned);
+    free(r->tube_centre);
+    free(r->tube_pieces);
     free(r);
 }
 
@@ -248,9 +260,46 @@ static int pose_bodies(gs_renderer *r, const gs_wave_field *wf, const gs_sample 
     return n;
 }
 
-/* Taut: a straight line. Slack: a parabolic bow of the cable's own length in
- * the vertical plane of the chord (sag from l = d + 8 s^2 / (3 d)). */
-static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[3], const double b[3], gs_tube *t)
+/* Room for n_rings rings and n_pieces pieces in the renderer's tube. */
+static int reserve_tube(gs_renderer *r, int n_rings, int n_pieces, gs_error *err)
+{
+    if (n_rings > r->tube_cap_rings) {
+        double *l = realloc(r->line_ned, sizeof(double) * 3 * (size_t)n_rings);
+        if (l) r->line_ned = l;
+        float(*c)[3] = realloc(r->tube_centre, sizeof(float) * 3 * (size_t)n_rings);
+        if (c) r->tube_centre = c;
+        if (!l || !c) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (umbilical tube)");
+        r->tube_cap_rings = n_rings;
+    }
+    if (n_pieces > r->tube_cap_pieces) {
+        gs_tube_piece *p = realloc(r->tube_pieces, sizeof *p * (size_t)n_pieces);
+        if (!p) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (umbilical tube)");
+        r->tube_pieces = p;
+        r->tube_cap_pieces = n_pieces;
+    }
+    return gs_scene_gl_reserve_tube(&r->gl, n_rings, err);
+}
+
+/* A piece's colours: viridis of its tension on the colour bar's scale, or
+ * the slack style (white and orange dashes, the bar's "slack" swatch). */
+static void piece_style(const gs_renderer *r, double tension_n, gs_tube_piece *p)
+{
+    if (tension_n <= 0.0) {
+        p->color[0] = 0.95f, p->color[1] = 0.95f, p->color[2] = 0.95f;
+        p->color2[0] = 1.0f, p->color2[1] = 0.55f, p->color2[2] = 0.1f;
+        p->dash_m = 0.35f;
+    } else {
+        double rgb[3];
+        gs_viridis(tension_n / r->desc.tension_max_n, rgb);
+        for (int i = 0; i < 3; i++) p->color[i] = p->color2[i] = (float)rgb[i];
+        p->dash_m = 0.0f;
+    }
+}
+
+/* The spring model (no shape of its own). Taut: a straight line. Slack: a
+ * parabolic bow of the cable's own length in the vertical plane of the
+ * chord (sag from l = d + 8 s^2 / (3 d)). */
+static void build_spring_tube(gs_renderer *r, const gs_sample *s, const double a[3], const double b[3], gs_tube *t)
 {
     const double *eye = r->cam.eye_gl;
     double ch[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
@@ -274,20 +323,64 @@ static void build_tube(const gs_renderer *r, const gs_sample *s, const double a[
     }
     for (int k = 0; k <= GS_TUBE_SEGMENTS; k++) {
         double u = (double)k / GS_TUBE_SEGMENTS, bow = 4.0 * sag * u * (1.0 - u);
-        for (int i = 0; i < 3; i++) t->centre[k][i] = (float)(a[i] + u * ch[i] + bow * dir[i] - eye[i]);
+        for (int i = 0; i < 3; i++) r->tube_centre[k][i] = (float)(a[i] + u * ch[i] + bow * dir[i] - eye[i]);
     }
+    t->n_rings = GS_TUBE_SEGMENTS + 1;
+    t->n_pieces = 1;
+    r->tube_pieces[0].first = 0;
+    r->tube_pieces[0].last = GS_TUBE_SEGMENTS;
+    piece_style(r, s->tension_n, &r->tube_pieces[0]);
+}
+
+/* The simulated cable: the smooth line through its nodes, each segment a
+ * piece coloured by its own tension. */
+static int build_cable_tube(gs_renderer *r, gs_tube *t, gs_error *err)
+{
+    const gs_cable_frame *c = &r->cable;
+    int nseg = c->n_nodes - 1, sub = gs_cable_line_subdivisions(nseg), rings = nseg * sub + 1;
+    if (reserve_tube(r, rings, nseg, err)) return -1;
+    gs_cable_centre_line(c->node_ned_m, c->n_nodes, sub, r->line_ned);
+    const double *eye = r->cam.eye_gl;
+    for (int k = 0; k < rings; k++) {
+        double p[3];
+        gs_ned_to_gl(r->line_ned[3 * k], r->line_ned[3 * k + 1], r->line_ned[3 * k + 2], p);
+        for (int i = 0; i < 3; i++) r->tube_centre[k][i] = (float)(p[i] - eye[i]);
+    }
+    for (int j = 0; j < nseg; j++) {
+        r->tube_pieces[j].first = j * sub;
+        r->tube_pieces[j].last = (j + 1) * sub;
+        piece_style(r, c->tension_n[j], &r->tube_pieces[j]);
+    }
+    t->n_rings = rings;
+    t->n_pieces = nseg;
+    return 0;
+}
+
+static int build_tube(gs_renderer *r, const gs_sample *s, const double a[3], const double b[3], gs_tube *t,
+                      gs_error *err)
+{
+    if (r->cable.n_nodes >= 2) {
+        if (build_cable_tube(r, t, err)) return -1;
+    } else {
+        if (reserve_tube(r, GS_TUBE_SEGMENTS + 1, 1, err)) return -1;
+        build_spring_tube(r, s, a, b, t);
+    }
+    t->centre = (const float(*)[3])r->tube_centre;
+    t->pieces = r->tube_pieces;
     /* drawn 10 cm thick so a 2 cm cable stays visible at report sizes */
     t->radius_m = 0.05f;
-    if (slack) {
-        t->color[0] = 0.95f, t->color[1] = 0.95f, t->color[2] = 0.95f;
-        t->color2[0] = 1.0f, t->color2[1] = 0.55f, t->color2[2] = 0.1f;
-        t->dash_m = 0.35f;
-    } else {
-        double rgb[3];
-        gs_viridis(s->tension_n / r->desc.tension_max_n, rgb);
-        for (int i = 0; i < 3; i++) t->color[i] = t->color2[i] = (float)rgb[i];
-        t->dash_m = 0.0f;
+    return 0;
+}
+
+int gs_renderer_set_cable(gs_renderer *r, const gs_cable_frame *c, gs_error *err)
+{
+    if (!c || c->n_nodes < 2) {
+        r->cable.n_nodes = 0;
+        return 0;
     }
+    if (gs_cable_frame_set(&r->cable, c->n_nodes, c->t_s, c->node_ned_m, c->tension_n))
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (umbilical nodes)");
+    return 0;
 }
 
 static int update_trail(gs_renderer *r, const gs_sample *s)
@@ -368,7 +461,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
     double sfa[3], sga[3];
     int n = pose_bodies(r, wf, s, items, sfa, sga);
     gs_tube tube;
-    build_tube(r, s, sfa, sga, &tube);
+    if (build_tube(r, s, sfa, sga, &tube, err)) return -1;
     int trail = r->cam.desc.kind == GS_CAMERA_TOP ? update_trail(r, s) : 0;
 
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);

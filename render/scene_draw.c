@@ -34,26 +34,14 @@ static int load_model(gs_gl_mesh *m, const char *file, gs_error *err)
     return 0;
 }
 
+/* Quads between consecutive rings, ring i's first index at i * K * 6. */
 static void make_tube_buffers(gs_scene_gl *g)
 {
-    enum { S = GS_TUBE_SEGMENTS, K = GS_TUBE_SIDES };
-    unsigned idx[S * K * 6];
-    int n = 0;
-    for (int i = 0; i < S; i++)
-        for (int k = 0; k < K; k++) {
-            unsigned a = (unsigned)(i * K + k), b = (unsigned)(i * K + (k + 1) % K);
-            unsigned c = a + K, d = b + K;
-            unsigned t[6] = {a, b, d, a, d, c};
-            memcpy(idx + n, t, sizeof t);
-            n += 6;
-        }
-    g->tube_index_count = n;
     glGenVertexArrays(1, &g->tube_vao);
     glGenBuffers(1, &g->tube_vbo);
     glGenBuffers(1, &g->tube_ibo);
     glBindVertexArray(g->tube_vao);
     glBindBuffer(GL_ARRAY_BUFFER, g->tube_vbo);
-    glBufferData(GL_ARRAY_BUFFER, sizeof(float) * 7 * (S + 1) * K, NULL, GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 28, (void *)0);
     glEnableVertexAttribArray(1);
@@ -61,7 +49,37 @@ static void make_tube_buffers(gs_scene_gl *g)
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 28, (void *)24);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->tube_ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof idx, idx, GL_STATIC_DRAW);
+}
+
+int gs_scene_gl_reserve_tube(gs_scene_gl *g, int n_rings, gs_error *err)
+{
+    enum { K = GS_TUBE_SIDES };
+    if (n_rings <= g->tube_cap_rings) return 0;
+    size_t nq = (size_t)(n_rings - 1) * K;
+    float *v = realloc(g->tube_vertices, sizeof(float) * 7 * (size_t)n_rings * K);
+    unsigned *idx = malloc(sizeof(unsigned) * 6 * nq);
+    if (!v || !idx) {
+        if (v) g->tube_vertices = v;
+        free(idx);
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (umbilical tube)");
+    }
+    g->tube_vertices = v;
+    size_t n = 0;
+    for (int i = 0; i + 1 < n_rings; i++)
+        for (int k = 0; k < K; k++) {
+            unsigned a = (unsigned)(i * K + k), b = (unsigned)(i * K + (k + 1) % K);
+            unsigned c = a + K, d = b + K;
+            unsigned t[6] = {a, b, d, a, d, c};
+            memcpy(idx + n, t, sizeof t);
+            n += 6;
+        }
+    glBindVertexArray(g->tube_vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->tube_ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(unsigned) * n), idx, GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    free(idx);
+    g->tube_cap_rings = n_rings;
+    return 0;
 }
 
 int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev, double sun_azim, gs_error *err)
@@ -96,9 +114,8 @@ int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev, do
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(unsigned) * (size_t)sea->index_count), sea->indices,
                  GL_STATIC_DRAW);
     g->sea_index_count = sea->index_count;
-    g->tube_vertices = malloc(sizeof(float) * 7 * (GS_TUBE_SEGMENTS + 1) * GS_TUBE_SIDES);
-    if (!g->tube_vertices) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
     make_tube_buffers(g);
+    if (gs_scene_gl_reserve_tube(g, GS_TUBE_SEGMENTS + 1, err) != 0) return -1;
     glGenVertexArrays(1, &g->trail_vao);
     glGenBuffers(1, &g->trail_vbo);
     glBindVertexArray(g->trail_vao);
@@ -164,7 +181,8 @@ static void set_common(const gs_scene_gl *g, GLuint prog, const gs_camera *cam)
 
 static void upload_tube(const gs_scene_gl *g, const gs_tube *t)
 {
-    enum { S = GS_TUBE_SEGMENTS, K = GS_TUBE_SIDES };
+    enum { K = GS_TUBE_SIDES };
+    const int S = t->n_rings - 1;
     float *v = g->tube_vertices;
     float arc = 0.0f;
     vec3 normal = {0, 0, 0};
@@ -229,16 +247,22 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
         glBindVertexArray(m->vao);
         glDrawArrays(GL_TRIANGLES, 0, m->count);
     }
-    if (tube) {
+    if (tube && tube->n_rings >= 2 && tube->n_rings <= g->tube_cap_rings) {
         mat4 id = GLM_MAT4_IDENTITY_INIT;
         upload_tube(g, tube);
         glUniformMatrix4fv(u_model, 1, GL_FALSE, (const float *)id);
-        glUniform3fv(u_color, 1, tube->color);
-        glUniform3fv(u_color2, 1, tube->color2);
-        glUniform1f(u_dash, tube->dash_m);
         glUniform1f(u_shin, 40.0f);
         glBindVertexArray(g->tube_vao);
-        glDrawElements(GL_TRIANGLES, g->tube_index_count, GL_UNSIGNED_INT, 0);
+        for (int p = 0; p < tube->n_pieces; p++) {
+            const gs_tube_piece *pc = &tube->pieces[p];
+            if (pc->first < 0 || pc->last >= tube->n_rings || pc->last <= pc->first) continue;
+            glUniform3fv(u_color, 1, pc->color);
+            glUniform3fv(u_color2, 1, pc->color2);
+            glUniform1f(u_dash, pc->dash_m);
+            size_t first = (size_t)pc->first * GS_TUBE_SIDES * 6;
+            glDrawElements(GL_TRIANGLES, (pc->last - pc->first) * GS_TUBE_SIDES * 6, GL_UNSIGNED_INT,
+                           (void *)(first * sizeof(unsigned)));
+        }
     }
 
     /* sea surface, blended over what lies beneath it */

@@ -34,7 +34,7 @@ typedef struct gs_scene_gl {
     float *sea_vertices; /* 6 floats per node, camera-relative */
     int sea_nodes;
     GLuint tube_vao, tube_vbo, tube_ibo;
-    int tube_index_count;
+    int tube_cap_rings; /* rings the buffers hold */
     float *tube_vertices;
     GLuint trail_vao, trail_vbo;
     float sun_dir[3];
@@ -49,14 +49,22 @@ typedef struct gs_draw_item {
     float shininess;
 } gs_draw_item;
 
-/* The cable: ring of points along its centre line (camera-relative). */
-#define GS_TUBE_SEGMENTS 64
+/* The cable: a ring of points around each point of its centre line
+ * (camera-relative), drawn in pieces of their own colour: a piece covers
+ * the rings first..last (the tube between them). */
+#define GS_TUBE_SEGMENTS 64 /* the spring's straight line or bow */
 #define GS_TUBE_SIDES    10
-typedef struct gs_tube {
-    float centre[GS_TUBE_SEGMENTS + 1][3];
-    float radius_m;
+typedef struct gs_tube_piece {
+    int first, last;
     float color[3], color2[3];
-    float dash_m; /* 0: solid */
+    float dash_m; /* 0: solid; else dashes of color and color2 along the arc */
+} gs_tube_piece;
+typedef struct gs_tube {
+    int n_rings; /* >= 2 */
+    const float (*centre)[3];
+    float radius_m;
+    int n_pieces;
+    const gs_tube_piece *pieces;
 } gs_tube;
 
 int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev_rad, double sun_azim_rad, gs_error *err);
@@ -64,6 +72,8 @@ void gs_scene_gl_free(gs_scene_gl *g);
 
 /* Uploads the sea mesh relative to the camera eye. */
 void gs_scene_gl_upload_sea(gs_scene_gl *g, const gs_sea_mesh *sea, const double eye_gl[3]);
+/* Room for a tube of n_rings rings (grows the buffers). 0 or -1 with err. */
+int gs_scene_gl_reserve_tube(gs_scene_gl *g, int n_rings, gs_error *err);
 void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *items, int nitems, const gs_tube *tube,
                       const float *trail, int trail_points);
 
