@@ -19,7 +19,9 @@
 #include "atomic_file.h"
 #include "cli_common.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "progress.h"
+#include "run_dir.h"
 #include "run_outputs.h"
 
 static const char *opt_png_every, *opt_backend, *opt_video, *opt_msaa;
@@ -54,20 +56,6 @@ static void on_frame(void *user, long done, long total)
     gs_progress_update((gs_progress *)user, (double)done);
 }
 
-/* The output folder must exist (or be creatable) and be writable before
- * minutes of rendering start. */
-static int check_output_dir(const char *dir, gs_error *err)
-{
-    if (gs_make_dirs(dir, err)) {
-        char why[sizeof err->message + sizeof err->file + 8]; /* err is rewritten below */
-        snprintf(why, sizeof why, "%s: %s", err->file, err->message);
-        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "cannot create the output folder (%s)", why);
-    }
-    if (access(dir, W_OK) != 0)
-        return gs_error_set(err, GS_ERR_INPUT, dir, 0, "", "output folder not writable: %s", strerror(errno));
-    return 0;
-}
-
 static int msaa_samples;
 
 static int apply_options(gs_scene *sc, gs_error *err)
@@ -90,8 +78,7 @@ static int apply_options(gs_scene *sc, gs_error *err)
     }
     if (opt_no_video) rs->video = -1;
     if (opt_video) {
-        if (strchr(opt_video, '/') || !opt_video[0])
-            return gs_error_set(err, GS_ERR_INPUT, "", 0, "--video", "'%s': give a file name, not a path", opt_video);
+        if (gs_run_dir_check_name(opt_video, "", 0, "--video", err)) return -1;
         snprintf(rs->video_file, sizeof rs->video_file, "%s", opt_video);
     }
     if (opt_backend) snprintf(rs->backend, sizeof rs->backend, "%s", opt_backend);
@@ -115,22 +102,32 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         gs_cli_print_error(&err);
         return 2;
     }
-    char dir[1024], frames[1100], video[1400];
-    gs_cli_output_dir(cli, sc->name, dir, sizeof dir);
-    if (check_output_dir(dir, &err)) {
-        gs_cli_print_error(&err);
-        return 2;
-    }
     const gs_render_settings *rs = &sc->render;
-    snprintf(frames, sizeof frames, "%s/frames", dir);
-    if (rs->png_every > 0 && check_output_dir(frames, &err)) {
+    char dir[1024], video_name[300];
+    if (rs->video_file[0])
+        snprintf(video_name, sizeof video_name, "%s", rs->video_file);
+    else
+        snprintf(video_name, sizeof video_name, "%s.mp4", sc->name);
+    if (rs->video >= 0 &&
+        gs_run_dir_check_name(video_name, sc->path, 0, opt_video ? "--video" : "render.video_file", &err)) {
         gs_cli_print_error(&err);
         return 2;
     }
-    if (rs->video_file[0])
-        snprintf(video, sizeof video, "%s/%s", dir, rs->video_file);
-    else
-        snprintf(video, sizeof video, "%s/%s.mp4", dir, sc->name);
+    gs_cli_output_dir(cli, sc->name, dir, sizeof dir);
+    gs_interrupt_install(); /* first: a signal from now on leaves nothing behind */
+    gs_run_dir *rd = gs_run_dir_open(dir, "render", &err);
+    if (!rd) {
+        gs_cli_print_error(&err);
+        return 2;
+    }
+    char frames[1400], video[1400];
+    gs_run_dir_path(rd, "frames", frames, sizeof frames);
+    gs_run_dir_path(rd, video_name, video, sizeof video);
+    if (rs->png_every > 0 && gs_make_dirs(frames, &err)) {
+        gs_cli_print_error(&err);
+        gs_run_dir_abort(rd);
+        return 1;
+    }
 
     long total = gs_render_frame_count(rs, &sc->sim, NULL);
     char label[200];
@@ -145,29 +142,45 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
                             .png_every = rs->png_every,
                             .progress = on_frame,
                             .progress_user = &prog,
-                            .msaa = msaa_samples};
+                            .msaa = msaa_samples,
+                            .stop = gs_interrupted};
     gs_record rec;
     gs_record_init(&rec);
     gs_render_run_result res;
     int rc = gs_render_run(&d, &rec, &res, &err);
     gs_progress_finish(&prog, rc == 0);
+    if (rc && gs_interrupted()) {
+        gs_record_free(&rec);
+        gs_run_dir_abort(rd);
+        char at[64];
+        snprintf(at, sizeof at, "frame %ld of %ld", res.frames, total);
+        gs_interrupt_report(dir, at);
+        return gs_interrupt_exit_status();
+    }
     if (rc == 0) {
         gs_metrics m;
         gs_metrics_compute(&rec, &sc->sim, &m);
-        rc = gs_run_outputs_write(dir, sc, &rec, &m, &err);
+        rc = gs_run_outputs_write(rd, sc, &rec, &m, &err);
     }
-    if (rc && err.kind == GS_ERR_DIVERGED) gs_run_outputs_write_partial(dir, &rec, cli->quiet);
+    /* a diverged run's rows replace the earlier run they would contradict */
+    int keep = rc == 0 || (err.kind == GS_ERR_DIVERGED && gs_run_outputs_write_partial(rd, &rec, cli->quiet) == 0);
     gs_record_free(&rec);
+    gs_error cerr;
+    if (!keep)
+        gs_run_dir_abort(rd);
+    else if (gs_run_dir_commit(rd, rc ? &cerr : &err) != 0) {
+        if (rc) gs_cli_print_error(&cerr);
+        rc = -1;
+    }
     if (rc) {
         gs_cli_print_error(&err);
-        rmdir(frames); /* only if no frame was written */
         return gs_cli_exit_status(&err);
     }
     if (!cli->quiet) {
         fprintf(stderr, "glidesim: %ld frames %dx%d in %.1f s (%.1f frames/s) on %s\n", res.frames, probe.width,
                 probe.height, res.wall_s, res.wall_s > 0 ? res.frames / res.wall_s : 0.0, res.gl_renderer);
-        if (d.video_path) fprintf(stderr, "glidesim: wrote %s (%s)\n", video, res.codec);
-        if (res.pngs) fprintf(stderr, "glidesim: wrote %ld PNGs in %s\n", res.pngs, frames);
+        if (d.video_path) fprintf(stderr, "glidesim: wrote %s/%s (%s)\n", dir, video_name, res.codec);
+        if (res.pngs) fprintf(stderr, "glidesim: wrote %ld PNGs in %s/frames\n", res.pngs, dir);
         fprintf(stderr, "glidesim: wrote %s/timeseries.csv and %s/summary.json\n", dir, dir);
     }
     return 0;

@@ -17,6 +17,7 @@
 #include "../sim/metrics.h"
 #include "../sim/sim.h"
 #include "atomic_file.h"
+#include "run_dir.h"
 #include "cli_common.h"
 #include "commands.h"
 #include "output_csv.h"
@@ -144,7 +145,8 @@ static const report_fig FIGS[] = {
 static const char *const EXTS[3] = {"svg", "pdf", "png"};
 
 typedef struct report {
-    char out[1024];
+    char out[1400];   /* where files are written: the run folder's staging area */
+    char shown[1024]; /* the folder as the user named it */
     char scene_dir[1024];
     int seeds;
     int quiet;
@@ -165,7 +167,7 @@ static int on_run_progress(void *user, double t_s, double duration_s)
 /* timeseries.csv and summary.json, both or neither. */
 static int write_run(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m, gs_error *err)
 {
-    char path[1300];
+    char path[1700];
     gs_atomic_file csv, sum;
     memset(&csv, 0, sizeof csv);
     memset(&sum, 0, sizeof sum);
@@ -196,7 +198,7 @@ static int write_run(const char *dir, const gs_scene *sc, const gs_record *rec, 
 
 static int run_scene(report *r, int k, gs_error *err)
 {
-    char path[1200], dir[1200];
+    char path[1200], dir[1600];
     snprintf(path, sizeof path, "%s/%s.yaml", r->scene_dir, SCENES[k]);
     snprintf(dir, sizeof dir, "%s/runs/%s", r->out, SCENES[k]);
     gs_scene sc;
@@ -255,7 +257,7 @@ static int draw_figure(report *r, const report_fig *fg, gs_error *err)
         .t_max_s = fg->t_max_s,
     };
     for (int e = 0; e < 3; e++) {
-        char path[1300];
+        char path[1600];
         snprintf(path, sizeof path, "%s/figures/%s.%s", r->out, fg->file, EXTS[e]);
         if (gs_plot_write(path, NULL, &d, err)) return -1;
     }
@@ -425,7 +427,7 @@ static void html_runs(FILE *f, const report *r)
 
 static int write_page(const report *r, gs_error *err)
 {
-    char path[1100];
+    char path[1500];
     snprintf(path, sizeof path, "%s/index.html", r->out);
     gs_atomic_file af;
     memset(&af, 0, sizeof af);
@@ -476,9 +478,9 @@ static int fail(report *r, const gs_error *err)
     return gs_cli_exit_status(err);
 }
 
-static int report_make(report *r, gs_error *err)
+static int report_write(report *r, gs_error *err)
 {
-    char dir[1100];
+    char dir[1500];
     snprintf(dir, sizeof dir, "%s/figures", r->out);
     if (gs_make_dirs(dir, err)) return -1;
     for (int k = 0; k < SC_COUNT; k++)
@@ -499,6 +501,23 @@ static int report_make(report *r, gs_error *err)
     gs_progress_finish(&vp, rc == 0);
     if (rc) return -1;
     return write_page(r, err);
+}
+
+/* The whole report is one run folder (run_dir.h): written privately and
+ * swapped in at the end, so an old index.html never sits beside new
+ * figures, and a second report into the folder is refused. */
+static int report_make(report *r, gs_error *err)
+{
+    gs_run_dir *rd = gs_run_dir_open(r->shown, "report", err);
+    if (!rd) return -1;
+    gs_run_dir_path(rd, "", r->out, sizeof r->out);
+    r->out[strlen(r->out) - 1] = '\0'; /* no trailing '/' */
+    int rc = report_write(r, err);
+    if (rc)
+        gs_run_dir_abort(rd);
+    else
+        rc = gs_run_dir_commit(rd, err);
+    return rc;
 }
 
 int gs_cmd_report(int argc, char **argv)
@@ -529,7 +548,7 @@ int gs_cmd_report(int argc, char **argv)
     if (!r) return 1;
     gs_error err;
     memset(&err, 0, sizeof err);
-    snprintf(r->out, sizeof r->out, "%s", cli.out_dir ? cli.out_dir : "out/report");
+    snprintf(r->shown, sizeof r->shown, "%s", cli.out_dir ? cli.out_dir : "out/report");
     r->quiet = cli.quiet;
     char *end = NULL;
     long seeds = seeds_s ? strtol(seeds_s, &end, 10) : 8;
@@ -556,7 +575,7 @@ int gs_cmd_report(int argc, char **argv)
         status = 2;
     }
     if (status == 0 && report_make(r, &err)) status = fail(r, &err);
-    if (status == 0 && !r->quiet) fprintf(stderr, "glidesim: wrote %s/index.html\n", r->out);
+    if (status == 0 && !r->quiet) fprintf(stderr, "glidesim: wrote %s/index.html\n", r->shown);
     for (int k = 0; k < SC_COUNT; k++)
         if (r->loaded[k]) gs_run_data_free(&r->runs[k]);
     free(r);

@@ -10,11 +10,12 @@
 #include "../sim/constants.h"
 #include "../sim/metrics.h"
 #include "../sim/sim.h"
-#include "atomic_file.h"
 #include "cli_common.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "output_csv.h"
 #include "progress.h"
+#include "run_dir.h"
 #include "run_outputs.h"
 
 static const gs_cli_desc RUN_CLI = {
@@ -22,19 +23,21 @@ static const gs_cli_desc RUN_CLI = {
     .summary = "Simulates SCENE (a scene .yaml, see docs/scenes.md) and writes\n"
                "DIR/timeseries.csv (one row per output sample) and DIR/summary.json\n"
                "(the resolved scene, Hs, per-phase and heading statistics, tension).",
-    .details = "Nothing is written when the scene is invalid. Outputs are written to temporary\n"
-               "names and renamed when complete, so an existing timeseries.csv is either the\n"
-               "old or the new one. A run that diverges prints the time and the quantity,\n"
-               "writes the rows it has as DIR/timeseries.partial.csv (no summary.json; an\n"
-               "earlier run's files in DIR are removed, so DIR always holds one run) and\n"
-               "exits 1. Same scene and seed: identical bytes.",
+    .details = "Nothing is written when the scene is invalid. DIR holds one run: it is locked\n"
+               "(a second run or render into it is refused, exit 2), the outputs are written\n"
+               "to a private staging folder and swapped in whole at the end, so DIR holds\n"
+               "either the earlier run or this one. A run that diverges prints the time and\n"
+               "the quantity, leaves the rows it has as DIR/timeseries.partial.csv (no\n"
+               "summary.json) and exits 1. SIGINT/SIGTERM stop it at once, leave DIR as it\n"
+               "was and exit 130/143. Same scene and seed: identical bytes.\n"
+               "See docs/reliability.md.",
 };
 
 static int on_progress(void *user, double t_s, double duration_s)
 {
     (void)duration_s;
     gs_progress_update((gs_progress *)user, t_s);
-    return 0;
+    return gs_interrupted(); /* nonzero stops the run */
 }
 
 /* The few numbers one looks at first; the rest is in summary.json. */
@@ -59,12 +62,14 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
         gs_cli_print_error(&err);
         return gs_cli_exit_status(&err);
     }
-    /* Made now, before the run, so an unwritable DIR is found in a second
-     * rather than after an hour of simulation. */
-    if (gs_make_dirs(dir, &err)) {
+    /* Opened now, before the run, so an unwritable or busy DIR is found in
+     * a second rather than after an hour of simulation: bad input, exit 2. */
+    gs_interrupt_install(); /* first: a signal from now on leaves nothing behind */
+    gs_run_dir *rd = gs_run_dir_open(dir, "run", &err);
+    if (!rd) {
         gs_cli_print_error(&err);
         gs_sim_free(sim);
-        return 2; /* an output path that cannot be made is bad input, as for render */
+        return 2;
     }
     char label[200];
     snprintf(label, sizeof label, "run %s", sc->name);
@@ -75,14 +80,32 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
     int status = 0;
     if (gs_sim_run(sim, &rec, on_progress, &prog, &err)) {
         gs_progress_finish(&prog, 0);
-        gs_cli_print_error(&err);
-        status = err.kind == GS_ERR_INPUT ? 2 : 1;
-        gs_run_outputs_write_partial(dir, &rec, cli->quiet);
+        if (gs_interrupted()) {
+            gs_run_dir_abort(rd);
+            char at[64];
+            snprintf(at, sizeof at, "t = %g s", rec.n ? rec.samples[rec.n - 1].t_s : 0.0);
+            gs_interrupt_report(dir, at);
+            status = gs_interrupt_exit_status();
+        } else {
+            gs_cli_print_error(&err);
+            status = gs_cli_exit_status(&err);
+            /* a diverged run's rows replace the earlier run they would contradict */
+            if (err.kind == GS_ERR_DIVERGED && gs_run_outputs_write_partial(rd, &rec, cli->quiet) == 0) {
+                if (gs_run_dir_commit(rd, &err)) gs_cli_print_error(&err);
+            } else {
+                gs_run_dir_abort(rd);
+            }
+        }
     } else {
         gs_progress_finish(&prog, 1);
         gs_metrics m;
         gs_metrics_compute(&rec, gs_sim_get_desc(sim), &m);
-        if (gs_run_outputs_write(dir, sc, &rec, &m, &err)) {
+        int rc = gs_run_outputs_write(rd, sc, &rec, &m, &err);
+        if (rc)
+            gs_run_dir_abort(rd);
+        else
+            rc = gs_run_dir_commit(rd, &err);
+        if (rc) {
             gs_cli_print_error(&err);
             status = 1;
         } else if (!cli->quiet) {

@@ -1,7 +1,8 @@
 /* run_outputs: the two files a finished run leaves in its folder,
- * DIR/timeseries.csv and DIR/summary.json, written by `glidesim run` and
- * `glidesim render` alike (so the two commands give the same bytes). Both
- * appear together or not at all. */
+ * timeseries.csv and summary.json, written by `glidesim run` and
+ * `glidesim render` alike (so the two commands give the same bytes), into
+ * the run folder's staging area (run_dir.h): they appear, with everything
+ * else of the run, when the folder is committed. */
 #ifndef GS_RUN_OUTPUTS_H
 #define GS_RUN_OUTPUTS_H
 
@@ -9,16 +10,17 @@
 #include "../sim/error.h"
 #include "../sim/metrics.h"
 #include "../sim/record.h"
+#include "run_dir.h"
 
-/* Writes both under temporary names and renames them when both are
- * complete, and removes a timeseries.partial.csv left by an earlier run.
- * 0, or -1 with err (kind GS_ERR_IO) and neither file changed. */
-int gs_run_outputs_write(const char *dir, const gs_scene *sc, const gs_record *rec, const gs_metrics *m, gs_error *err);
+/* 0, or -1 with err (kind GS_ERR_IO, naming the final path). */
+int gs_run_outputs_write(const gs_run_dir *rd, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
+                         gs_error *err);
 
-/* What a diverged run got through, as DIR/timeseries.partial.csv — a name no
- * reader mistakes for a finished run — after removing an earlier run's
- * timeseries.csv and summary.json; says where on stderr unless quiet.
- * Nothing is written for an empty record or when writing fails. */
-void gs_run_outputs_write_partial(const char *dir, const gs_record *rec, int quiet);
+/* What a diverged run got through, as timeseries.partial.csv — a name no
+ * reader mistakes for a finished run (there is no summary.json); says where
+ * on stderr unless quiet. Returns 0 when written (the caller then commits
+ * the folder, replacing the earlier run it would contradict), -1 for an
+ * empty record or when writing fails. */
+int gs_run_outputs_write_partial(const gs_run_dir *rd, const gs_record *rec, int quiet);
 
 #endif

@@ -199,6 +199,10 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     gs_sample s, next;
     if (rc == 0 && nframes > 0) rc = stepper_sample_at(&st, t0, &s, err);
     for (long k = 0; rc == 0 && k < nframes; k++) {
+        if (d->stop && d->stop()) {
+            rc = gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "interrupted");
+            break;
+        }
         int more = k + 1 < nframes;
         if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, err)) != 0) break;
         if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, view, err)) != 0) break;

@@ -6,7 +6,7 @@ set(GS_APP_UNIT_SOURCES
     ${PROJECT_SOURCE_DIR}/app/output_csv.c ${PROJECT_SOURCE_DIR}/app/progress.c)
 gs_add_test(test_cli_units SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_units.c ${GS_APP_UNIT_SOURCES}
             LIBS gs_scene gs_sim)
-foreach(t cli_run cli_errors)
+foreach(t cli_run cli_errors run_folder)
   gs_add_test(test_${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
   add_dependencies(test_${t} glidesim)
 endforeach()

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <setjmp.h>
@@ -54,7 +55,7 @@ int cli_dir_count(const char *path)
     int n = 0;
     struct dirent *e;
     while ((e = readdir(d)))
-        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) n++;
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") && strcmp(e->d_name, ".glidesim.lock")) n++;
     closedir(d);
     return n;
 }
@@ -135,4 +136,54 @@ void cli_result_free(cli_result *r)
     free(r->out);
     free(r->err);
     r->out = r->err = NULL;
+}
+
+pid_t cli_spawn(const char *const *args, const char *err_path)
+{
+    const char *exe = getenv("GLIDESIM");
+    if (!exe || !exe[0]) abort();
+    const char *argv[64];
+    int n = 0;
+    argv[n++] = exe;
+    for (int i = 0; args[i] && n < 63; i++) argv[n++] = args[i];
+    argv[n] = NULL;
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid == 0) {
+        int fo = open("/dev/null", O_WRONLY);
+        int fe = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        if (fo < 0 || fe < 0) _exit(127);
+        dup2(fo, 1);
+        dup2(fe, 2);
+        execv(exe, (char *const *)argv);
+        _exit(127);
+    }
+    return pid;
+}
+
+int cli_wait(pid_t pid)
+{
+    int st = 0;
+    if (waitpid(pid, &st, 0) != pid) return -1;
+    if (WIFEXITED(st)) return WEXITSTATUS(st);
+    if (WIFSIGNALED(st)) return 1000 + WTERMSIG(st);
+    return -1;
+}
+
+void cli_sleep(double s)
+{
+    struct timespec ts = {(time_t)s, (long)((s - (double)(time_t)s) * 1e9)};
+    nanosleep(&ts, NULL);
+}
+
+int cli_wait_for_file(const char *path, const char *needle, double timeout_s)
+{
+    for (double t = 0; t < timeout_s; t += 0.01) {
+        char *txt = cli_read_file(path, NULL);
+        int found = txt && strstr(txt, needle);
+        free(txt);
+        if (found) return 0;
+        cli_sleep(0.01);
+    }
+    return -1;
 }

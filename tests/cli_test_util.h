@@ -4,6 +4,7 @@
 #define GS_CLI_TEST_UTIL_H
 
 #include <stddef.h>
+#include <sys/types.h>
 
 typedef struct cli_result {
     int status;      /* exit status, or -1 if it did not exit normally */
@@ -31,7 +32,19 @@ const char *cli_fresh_dir(const char *name, char *buf, size_t size);
 /* Whole file, or NULL; *len gets its length. */
 char *cli_read_file(const char *path, size_t *len);
 int cli_path_exists(const char *path);
-/* Entries in a folder (excluding . and ..), -1 if it cannot be read. */
+/* Entries in a folder (excluding . and .., and the run folder's lock file
+ * .glidesim.lock), -1 if it cannot be read. */
 int cli_dir_count(const char *path);
+
+/* Starts $GLIDESIM with args in the background (stdout discarded, stderr
+ * to err_path) and returns its pid, for tests of concurrent runs and
+ * signals. */
+pid_t cli_spawn(const char *const *args, const char *err_path);
+/* Waits for it: the exit status, 1000 + the signal if killed by one. */
+int cli_wait(pid_t pid);
+void cli_sleep(double seconds);
+/* Polls (10 ms) until the file exists and contains needle; 0, or -1 after
+ * timeout_s. */
+int cli_wait_for_file(const char *path, const char *needle, double timeout_s);
 
 #endif
