@@ -29,7 +29,8 @@ int gs_model_make(gs_model *m, const gs_sim_desc *desc, const gs_wave_field *wf,
     }
     int rc = desc->loads.rao ? gs_rao_table_make_wamit(&m->rao, wf, desc->loads.rao, err)
                              : gs_rao_table_make_box(&m->rao, wf, &desc->vehicle, !desc->loads.diffraction_off, err);
-    if (rc || gs_umbilical_make(&m->umbilical, &desc->vehicle.umbilical, err)) {
+    gs_umbilical_env env = {.wf = wf, .current = &desc->current};
+    if (rc || gs_umbilical_make_env(&m->umbilical, &desc->vehicle.umbilical, &env, err)) {
         gs_model_free(m);
         return -1;
     }
@@ -43,6 +44,7 @@ void gs_model_free(gs_model *m)
     gs_rao_table_free(&m->rao);
     gs_drift_free(&m->drift);
     gs_wave_phasor_free(&m->phasor);
+    gs_umbilical_free(&m->umbilical);
     m->cos_phi = m->sin_phi = NULL;
 }
 
@@ -141,7 +143,7 @@ void gs_model_rhs(gs_model *m, double t, const double *y, double *dydt, gs_model
     memcpy(&sf, y, sizeof sf);
     memcpy(&sg, y + 8, sizeof sg);
     gs_umbilical_forces uf;
-    gs_umbilical_eval(&m->umbilical, &sf, &sg, &uf);
+    gs_umbilical_stage(&m->umbilical, t, &sf, &sg, &uf);
     float_rhs(m, t, &sf, &uf, &dsf);
     glider_rhs(m, t, &sg, &uf, &dsg, diag);
     memcpy(dydt, &dsf, sizeof dsf);

@@ -12,6 +12,7 @@ void gs_record_init(gs_record *r) { memset(r, 0, sizeof *r); }
 void gs_record_free(gs_record *r)
 {
     free(r->samples);
+    gs_cable_record_free(&r->cable);
     memset(r, 0, sizeof *r);
 }
 

@@ -1,11 +1,14 @@
 /* record: what a run leaves behind. One gs_sample per output instant (the
  * rows of timeseries.csv) plus per-step statistics (umbilical tension,
  * rudder travel), which the 10 Hz samples would undersample: snap loads last
- * a few steps and the controller acts every step. */
+ * a few steps and the controller acts every step; and the cable record
+ * (node positions and segment tensions, cable_record.h). */
 #ifndef GS_RECORD_H
 #define GS_RECORD_H
 
 #include <stddef.h>
+
+#include "cable_record.h"
 
 /* One body's 4-DOF state: NED position and heading, body-frame velocities. */
 typedef struct gs_body_state {
@@ -40,6 +43,7 @@ typedef struct gs_record {
     size_t n, cap;
     gs_sample *samples;
     gs_step_stats steps;
+    gs_cable_record cable; /* along the umbilical; filled by gs_sim_run */
 } gs_record;
 
 void gs_record_init(gs_record *r);

@@ -19,6 +19,7 @@ struct gs_sim {
     double y[GS_STATE_DIM];
     long step, n_steps, out_every;
     gs_step_stats stats;
+    gs_umbilical_tensions last; /* of the last step */
     double prev_rudder_rad;
 };
 
@@ -157,14 +158,10 @@ static int check_state(const gs_sim *s, gs_error *err)
     return 0;
 }
 
-static double current_tension(const gs_sim *s)
+static void body_states(const gs_sim *s, gs_body_state *sf, gs_body_state *sg)
 {
-    gs_body_state sf, sg;
-    memcpy(&sf, s->y, sizeof sf);
-    memcpy(&sg, s->y + 8, sizeof sg);
-    gs_umbilical_forces uf;
-    gs_umbilical_eval(&s->model.umbilical, &sf, &sg, &uf);
-    return uf.tension_n;
+    memcpy(sf, s->y, sizeof *sf);
+    memcpy(sg, s->y + 8, sizeof *sg);
 }
 
 int gs_sim_step(gs_sim *s, gs_error *err)
@@ -176,10 +173,16 @@ int gs_sim_step(gs_sim *s, gs_error *err)
     s->prev_rudder_rad = rudder;
     s->model.rudder_rad = rudder;
     gs_model_begin_step(&s->model, t, s->y);
+    gs_body_state sf, sg;
+    body_states(s, &sf, &sg);
+    gs_umbilical_begin_step(&s->model.umbilical, t, dt, &sf, &sg);
     gs_rk4_step(GS_STATE_DIM, t, dt, s->y, rhs_adapter, &s->model);
     s->step++;
     if (check_state(s, err)) return -1;
-    double tension = current_tension(s);
+    body_states(s, &sf, &sg);
+    if (gs_umbilical_end_step(&s->model.umbilical, &sf, &sg, err)) return -1;
+    gs_umbilical_tensions_get(&s->model.umbilical, &sf, &sg, &s->last);
+    double tension = s->last.top_n;
     if (!isfinite(tension))
         return gs_error_set(err, GS_ERR_DIVERGED, NULL, 0, "tension_n",
                             "simulation diverged at t = %.2f s: umbilical tension is %g", gs_sim_time(s), tension);
@@ -214,18 +217,38 @@ void gs_sim_sample(const gs_sim *s, gs_sample *o)
     o->heading_target_rad = s->desc.control.mode == GS_CONTROL_HEADING_PID ? s->desc.control.heading_target_rad : NAN;
 }
 
+const gs_umbilical *gs_sim_umbilical(const gs_sim *s) { return &s->model.umbilical; }
+
+/* One frame of the cable record at the current time. */
+static int push_cable_frame(const gs_sim *s, gs_cable_record *c)
+{
+    size_t nn = (size_t)c->n_nodes;
+    double *buf = malloc((3 * nn + 2 * (nn - 1)) * sizeof *buf);
+    if (!buf) return -1;
+    gs_body_state sf, sg;
+    body_states(s, &sf, &sg);
+    gs_umbilical_snapshot(&s->model.umbilical, &sf, &sg, buf, buf + 3 * nn, buf + 3 * nn + (nn - 1));
+    int rc = gs_cable_record_push_frame(c, gs_sim_time(s), buf, buf + 3 * nn, buf + 3 * nn + (nn - 1));
+    free(buf);
+    return rc;
+}
+
 int gs_sim_run(gs_sim *s, gs_record *rec, gs_progress_fn progress, void *user, gs_error *err)
 {
     long report_every = s->n_steps / 200 > 0 ? s->n_steps / 200 : 1;
+    const gs_umbilical *u = &s->model.umbilical;
+    if (rec->cable.n_nodes == 0) gs_cable_record_init(&rec->cable, u->n_nodes, u->params.length_m);
     for (;;) {
         if (s->step % s->out_every == 0) {
             gs_sample smp;
             gs_sim_sample(s, &smp);
-            if (gs_record_push(rec, &smp))
+            if (gs_record_push(rec, &smp) || push_cable_frame(s, &rec->cable))
                 return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for the record");
         }
         if (s->step >= s->n_steps) break;
         if (gs_sim_step(s, err)) return -1;
+        if (gs_cable_record_push_step(&rec->cable, gs_sim_time(s), s->last.top_n, s->last.bottom_n, s->last.min_n))
+            return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for the record");
         if (progress && (s->step % report_every == 0 || s->step == s->n_steps) &&
             progress(user, gs_sim_time(s), s->desc.duration_s))
             return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "run interrupted");

@@ -68,6 +68,9 @@ void gs_sim_sample(const gs_sim *sim, gs_sample *out);
 /* Per-step statistics so far (tension, rudder travel). */
 const gs_step_stats *gs_sim_step_stats(const gs_sim *sim);
 
+/* The cable model (its node count, parameters). */
+const struct gs_umbilical *gs_sim_umbilical(const gs_sim *sim);
+
 /* Progress callback: return nonzero to stop the run early (it then fails). */
 typedef int (*gs_progress_fn)(void *user, double t_s, double duration_s);
 

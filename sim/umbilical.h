@@ -1,7 +1,17 @@
 /* umbilical: the cable between float and glider, behind a small interface
- * so that a second model (a lumped-mass cable) can be added as one new file.
- * A model turns the two bodies' states into forces (NED) on each end, the
- * torsional yaw moments, and the tension it reports. */
+ * so that a cable model is one new file. A model is constant for a run
+ * (gs_umbilical_params); what changes (a lumped cable's node states, scratch)
+ * is the model's own run data, behind `data`, sized by the model itself.
+ *
+ * The driver's protocol for one body step from t to t + dt:
+ *   gs_umbilical_begin_step(u, t, dt, sf(t), sg(t));
+ *   gs_umbilical_stage(u, t_stage, sf, sg, &forces)  -- at every RK4 stage;
+ *   gs_umbilical_end_step(u, sf(t + dt), sg(t + dt)) -- commits the step.
+ * A stateless model (the spring) only evaluates its forces at the stage. A
+ * model with state advances a scratch copy of its committed state from t to
+ * t_stage with the ends moving from their step-start positions to the
+ * stage's, so that the bodies see the cable's end forces at every stage;
+ * end_step advances the committed state itself along the accepted motion. */
 #ifndef GS_UMBILICAL_H
 #define GS_UMBILICAL_H
 
@@ -14,20 +24,73 @@ typedef struct gs_umbilical_forces {
     double f_sg_ned[3]; /* force on the glider, N */
     double n_sf_nm;     /* torsional yaw moment on the float */
     double n_sg_nm;     /* ... on the glider */
-    double tension_n;   /* >= 0; 0 when slack */
+    double tension_n;   /* at the float end, >= 0; 0 when slack */
 } gs_umbilical_forces;
 
-typedef void (*gs_umbilical_forces_fn)(const gs_umbilical_params *p, const gs_body_state *sf, const gs_body_state *sg,
-                                       gs_umbilical_forces *out);
+/* End tensions of the committed state: float end, glider end, smallest. */
+typedef struct gs_umbilical_tensions {
+    double top_n, bottom_n, min_n;
+} gs_umbilical_tensions;
 
-typedef struct gs_umbilical {
+typedef struct gs_umbilical gs_umbilical;
+
+typedef struct gs_umbilical_ops {
+    void (*begin_step)(gs_umbilical *u, double t_s, double dt_s, const gs_body_state *sf, const gs_body_state *sg);
+    void (*stage)(gs_umbilical *u, double t_s, const gs_body_state *sf, const gs_body_state *sg,
+                  gs_umbilical_forces *out);
+    int (*end_step)(gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg, gs_error *err);
+    /* node positions [n_nodes][3] NED, segment tensions and strains [n_nodes-1] */
+    void (*snapshot)(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg, double *node_ned_m,
+                     double *tension_n, double *strain);
+    void (*tensions)(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,
+                     gs_umbilical_tensions *out);
+    void (*free)(gs_umbilical *u);
+} gs_umbilical_ops;
+
+struct gs_umbilical {
     gs_umbilical_params params;
-    gs_umbilical_forces_fn forces;
-} gs_umbilical;
+    const gs_umbilical_ops *ops;
+    int n_nodes;    /* N + 1: 2 for the spring */
+    int state_size; /* doubles of run state the model keeps (0 for the spring) */
+    void *data;     /* the model's run data, NULL for the spring */
+};
+
+/* Context a cable with drag needs: the sea and the current (may be NULL for
+ * still water). */
+typedef struct gs_umbilical_env {
+    const struct gs_wave_field *wf;
+    const struct gs_current_desc *current;
+} gs_umbilical_env;
 
 int gs_umbilical_make(gs_umbilical *u, const gs_umbilical_params *p, gs_error *err);
+/* As gs_umbilical_make, with the sea for a model that feels it. */
+int gs_umbilical_make_env(gs_umbilical *u, const gs_umbilical_params *p, const gs_umbilical_env *env, gs_error *err);
+void gs_umbilical_free(gs_umbilical *u);
+
+/* The forces for the two bodies' states at the committed time (no stage
+ * advance): for the spring, its forces; for a lumped cable, its end forces. */
 void gs_umbilical_eval(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,
                        gs_umbilical_forces *out);
+
+static inline void gs_umbilical_begin_step(gs_umbilical *u, double t_s, double dt_s, const gs_body_state *sf,
+                                           const gs_body_state *sg)
+{
+    if (u->ops->begin_step) u->ops->begin_step(u, t_s, dt_s, sf, sg);
+}
+static inline void gs_umbilical_stage(gs_umbilical *u, double t_s, const gs_body_state *sf, const gs_body_state *sg,
+                                      gs_umbilical_forces *out)
+{
+    u->ops->stage(u, t_s, sf, sg, out);
+}
+static inline int gs_umbilical_end_step(gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,
+                                        gs_error *err)
+{
+    return u->ops->end_step ? u->ops->end_step(u, sf, sg, err) : 0;
+}
+void gs_umbilical_snapshot(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg, double *node_ned_m,
+                           double *tension_n, double *strain);
+void gs_umbilical_tensions_get(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,
+                               gs_umbilical_tensions *out);
 
 /* The paper's model (Sec. 2.4): tension-only spring F_t = k (|r_F - r_G| - l)
  * between the two centres, along the cable, and yaw moments
@@ -35,5 +98,6 @@ void gs_umbilical_eval(const gs_umbilical *u, const gs_body_state *sf, const gs_
  * the glider. The cable's wet weight (per metre) hangs on the glider. */
 void gs_umbilical_spring_forces(const gs_umbilical_params *p, const gs_body_state *sf, const gs_body_state *sg,
                                 gs_umbilical_forces *out);
+extern const gs_umbilical_ops gs_umbilical_spring_ops;
 
 #endif

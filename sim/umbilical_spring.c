@@ -23,3 +23,37 @@ void gs_umbilical_spring_forces(const gs_umbilical_params *p, const gs_body_stat
     out->n_sg_nm = -t * p->arm_sg_m * s;
     out->tension_n = t;
 }
+
+static void spring_stage(gs_umbilical *u, double t_s, const gs_body_state *sf, const gs_body_state *sg,
+                         gs_umbilical_forces *out)
+{
+    (void)t_s;
+    gs_umbilical_spring_forces(&u->params, sf, sg, out);
+}
+
+/* The two nodes are the points the spring joins: the bodies' centres. */
+static void spring_snapshot(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg, double *node,
+                            double *tension, double *strain)
+{
+    gs_umbilical_forces f;
+    gs_umbilical_spring_forces(&u->params, sf, sg, &f);
+    double d[3] = {sg->north_m - sf->north_m, sg->east_m - sf->east_m, sg->down_m - sf->down_m};
+    node[0] = sf->north_m, node[1] = sf->east_m, node[2] = sf->down_m;
+    node[3] = sg->north_m, node[4] = sg->east_m, node[5] = sg->down_m;
+    tension[0] = f.tension_n;
+    strain[0] = (sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - u->params.length_m) / u->params.length_m;
+}
+
+static void spring_tensions(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,
+                            gs_umbilical_tensions *out)
+{
+    gs_umbilical_forces f;
+    gs_umbilical_spring_forces(&u->params, sf, sg, &f);
+    out->top_n = out->bottom_n = out->min_n = f.tension_n;
+}
+
+const gs_umbilical_ops gs_umbilical_spring_ops = {
+    .stage = spring_stage,
+    .snapshot = spring_snapshot,
+    .tensions = spring_tensions,
+};

@@ -1,4 +1,4 @@
 # Unit and system tests of the simulation library (sim/).
-foreach(t detmath spectrum wave_field rk4 umbilical hydro control rao model sim_run)
+foreach(t detmath spectrum wave_field rk4 umbilical umbilical_record hydro control rao model sim_run)
   gs_add_test(test_${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c LIBS gs_sim)
 endforeach()
