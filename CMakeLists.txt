@@ -22,6 +22,20 @@ if(GLIDESIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 set(CMAKE_C_FLAGS_RELEASE "-O2")
+# The static libraries are linked into the late-loaded render and plot
+# modules too (app/module.h): position-independent code, without the
+# semantic interposition that would stop GCC inlining across functions.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+
+# Installed layout (docs/install.md): the program finds its modules and data
+# relative to its own folder, so a prefix can be chosen at install time
+# (cmake --install --prefix) and the tree moved or copied afterwards.
+include(GNUInstallDirs)
+set(GLIDESIM_MODULE_INSTALL_DIR lib/glidesim)
+set(GLIDESIM_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/glidesim)
+file(RELATIVE_PATH GLIDESIM_MODULE_REL /p/${CMAKE_INSTALL_BINDIR} /p/${GLIDESIM_MODULE_INSTALL_DIR})
+file(RELATIVE_PATH GLIDESIM_DATA_REL /p/${CMAKE_INSTALL_BINDIR} /p/${GLIDESIM_DATA_INSTALL_DIR})
 
 add_compile_definitions(GLIDESIM_VERSION="${PROJECT_VERSION}"
                         GLIDESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -45,3 +59,4 @@ endif()
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(bench)
+include(cmake/install.cmake)

@@ -28,3 +28,13 @@ check: test asan
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)
+
+# Installing (docs/install.md): PREFIX is free, the installed tree relocatable.
+PREFIX ?= /usr/local
+.PHONY: install deb
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# The Debian package, $(BUILD)/glidesim_VERSION_ARCH.deb
+deb: build
+	cd $(BUILD) && cpack -G DEB

@@ -19,6 +19,7 @@
 #include "atomic_file.h"
 #include "run_dir.h"
 #include "cli_common.h"
+#include "data_dir.h"
 #include "commands.h"
 #include "output_csv.h"
 #include "output_summary.h"
@@ -525,7 +526,7 @@ int gs_cmd_report(int argc, char **argv)
     const char *seeds_s = NULL, *scenes = NULL;
     const gs_cli_option opts[] = {
         {"--seeds", "N", "seeds per scene for Tables 6 and 7 (default 8, as docs/validation.md)", &seeds_s, NULL},
-        {"--scenes", "DIR", "the paper's scenes (default scenes/paper, else the source tree's)", &scenes, NULL},
+        {"--scenes", "DIR", "the paper's scenes (default scenes/paper, else the shipped ones)", &scenes, NULL},
         {NULL, NULL, NULL, NULL, NULL},
     };
     const gs_cli_desc desc = {
@@ -569,7 +570,7 @@ int gs_cmd_report(int argc, char **argv)
     else if (is_dir("scenes/paper"))
         snprintf(r->scene_dir, sizeof r->scene_dir, "scenes/paper");
     else
-        snprintf(r->scene_dir, sizeof r->scene_dir, "%s/scenes/paper", GLIDESIM_SOURCE_DIR);
+        gs_data_path(r->scene_dir, sizeof r->scene_dir, "scenes/paper");
     if (status == 0 && !is_dir(r->scene_dir)) {
         fprintf(stderr, "glidesim: %s: no such folder of scenes (see --scenes)\n", r->scene_dir);
         status = 2;

@@ -5,16 +5,19 @@
 #include <sys/stat.h>
 
 #include "cli_common.h"
+#include "data_dir.h"
 #include "commands.h"
 #include "progress.h"
 #include "validation.h"
 
-/* scenes/paper here, else the source tree's (so it runs from any folder). */
-static const char *default_scene_dir(void)
+/* scenes/paper here, else the program's shipped ones (so it runs from any
+ * folder; data_dir.h). */
+static const char *default_scene_dir(char *buf, size_t size)
 {
     struct stat st;
     if (stat("scenes/paper", &st) == 0 && S_ISDIR(st.st_mode)) return "scenes/paper";
-    return GLIDESIM_SOURCE_DIR "/scenes/paper";
+    gs_data_path(buf, size, "scenes/paper");
+    return buf;
 }
 
 static void on_progress(void *user, int done, int total, const char *what)
@@ -29,7 +32,7 @@ int gs_cmd_validate(int argc, char **argv)
     const char *seeds_s = NULL, *scenes = NULL;
     const gs_cli_option opts[] = {
         {"--seeds", "N", "seeds per scene (default 8); tables give mean ± spread over them", &seeds_s, NULL},
-        {"--scenes", "DIR", "folder with the paper scenes (default scenes/paper, else the source tree's)", &scenes,
+        {"--scenes", "DIR", "folder with the paper scenes (default scenes/paper, else the shipped ones)", &scenes,
          NULL},
         {NULL, NULL, NULL, NULL, NULL},
     };
@@ -58,7 +61,9 @@ int gs_cmd_validate(int argc, char **argv)
     gs_progress pr = gs_progress_make(&pd);
     gs_validation v;
     gs_error err = {0};
-    rc = gs_validation_run(&v, scenes ? scenes : default_scene_dir(), (int)seeds, on_progress, &pr, &err);
+    char scene_dir[4096];
+    rc = gs_validation_run(&v, scenes ? scenes : default_scene_dir(scene_dir, sizeof scene_dir), (int)seeds,
+                           on_progress, &pr, &err);
     gs_progress_finish(&pr, rc == 0);
     gs_cli_free(&cli);
     if (rc) {

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "../sim/constants.h"
+#include "data_dir.h"
 #include "file_ref.h"
 #include "keys.h"
 #include "scene_internal.h"
@@ -283,7 +284,8 @@ static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
 }
 
 /* Where the vehicle comes from when the scene names none: the shipped file,
- * looked up from the working directory, then from the source tree. If
+ * looked up from the working directory, then in the program's data folder
+ * (data_dir.h: the installed share/glidesim, or the source tree). If
  * neither exists the sim's built-in gs_vehicle_paper() (the same numbers,
  * kept equal by test_scene_vehicle) is used. */
 static void default_vehicle_file(char *out, size_t size)
@@ -295,12 +297,7 @@ static void default_vehicle_file(char *out, size_t size)
         snprintf(out, size, "%s", rel);
         return;
     }
-    snprintf(out, size, "%s/%s", GLIDESIM_SOURCE_DIR, rel);
-    f = fopen(out, "rb");
-    if (f)
-        fclose(f);
-    else
-        out[0] = '\0';
+    if (gs_data_path(out, size, rel)) out[0] = '\0';
 }
 
 /* A named file's errors carry its naming line: "cannot open" at the scene

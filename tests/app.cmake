@@ -10,3 +10,10 @@ foreach(t cli_run cli_errors run_folder)
   gs_add_test(test_${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
   add_dependencies(test_${t} glidesim)
 endforeach()
+# The late-loaded modules (app/module.h): what each command maps, the
+# program without its modules, GLIDESIM_MODULE_DIR.
+if(TARGET glidesim_render AND TARGET glidesim_plot)
+  gs_add_test(test_cli_modules SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_modules.c
+              ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
+  add_dependencies(test_cli_modules glidesim)
+endif()

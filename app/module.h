@@ -1,0 +1,29 @@
+/* module: the commands glidesim loads late. render and golden live in
+ * glidesim-render.so (OpenGL through OSMesa/EGL and LLVM, FFmpeg, cairo and
+ * pango), plot and report in glidesim-plot.so (cairo and pango), so that the
+ * program itself links none of these and run, hash, compare, validate start
+ * in milliseconds. Why modules and how they are found: docs/install.md. */
+#ifndef GS_MODULE_H
+#define GS_MODULE_H
+
+#include "commands.h"
+
+/* Bumped when gs_module or gs_command change shape. */
+#define GS_MODULE_ABI 1
+/* The one symbol a module exports. */
+#define GS_MODULE_SYMBOL "glidesim_module"
+
+typedef struct gs_module {
+    int abi;             /* GS_MODULE_ABI of the module's build */
+    const char *version; /* GLIDESIM_VERSION of the module's build */
+    const gs_command *commands;
+    int n_commands;
+} gs_module;
+
+/* Runs command NAME of module MODULE ("render", "plot"): finds
+ * glidesim-MODULE.so, loads it and calls the command with argc/argv. A module
+ * that is missing, does not load (a library it needs is not installed) or is
+ * from another build is reported, naming what to install, with exit status 2. */
+int gs_module_run(const char *module, const char *name, int argc, char **argv);
+
+#endif
