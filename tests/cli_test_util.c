@@ -42,6 +42,15 @@ char *cli_read_file(const char *path, size_t *len)
     return buf;
 }
 
+char *cli_read_in(const char *dir, const char *name, size_t *len)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    char *s = cli_read_file(path, len);
+    if (!s) fail_msg("cannot read %s", path);
+    return s;
+}
+
 int cli_path_exists(const char *path)
 {
     struct stat st;

@@ -31,6 +31,8 @@ void cli_expect_status(const cli_result *r, int status);
 const char *cli_fresh_dir(const char *name, char *buf, size_t size);
 /* Whole file, or NULL; *len gets its length. */
 char *cli_read_file(const char *path, size_t *len);
+/* dir/name whole, failing the current test if it cannot be read. */
+char *cli_read_in(const char *dir, const char *name, size_t *len);
 int cli_path_exists(const char *path);
 /* Entries in a folder (excluding . and .., and the run folder's lock file
  * .glidesim.lock), -1 if it cannot be read. */

@@ -127,19 +127,10 @@ static void bare_copy(char *exe, size_t size)
     assert_int_equal(chmod(exe, 0755), 0);
 }
 
-static char *read_in(const char *dir, const char *name, size_t *len)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    char *s = cli_read_file(path, len);
-    if (!s) fail_msg("cannot read %s", path);
-    return s;
-}
-
 static void expect_same_file(const char *a_dir, const char *b_dir, const char *name)
 {
     size_t na, nb;
-    char *a = read_in(a_dir, name, &na), *b = read_in(b_dir, name, &nb);
+    char *a = cli_read_in(a_dir, name, &na), *b = cli_read_in(b_dir, name, &nb);
     assert_int_equal(na, nb);
     assert_memory_equal(a, b, na);
     free(a);
