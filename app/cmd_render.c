@@ -33,7 +33,8 @@ static const gs_cli_option RENDER_OPTIONS[] = {
     {"--no-video", NULL, "no MP4 (render.video: false)", NULL, &opt_no_video},
     {"--video", "FILE", "MP4 file name inside DIR (render.video_file)", &opt_video, NULL},
     {"--backend", "NAME", "OpenGL context: osmesa (default) or egl (render.backend)", &opt_backend, NULL},
-    {"--msaa", "N", "anti-aliasing samples: 4 (default) or 1 (off: about 2x faster)", &opt_msaa, NULL},
+    {"--msaa", "N", "4: 4x multisampling instead of the FXAA pass; 1: no anti-aliasing (render.antialias)", &opt_msaa,
+     NULL},
     {NULL, NULL, NULL, NULL, NULL}};
 
 static const gs_cli_desc RENDER_CLI = {
@@ -56,17 +57,15 @@ static void on_frame(void *user, long done, long total)
     gs_progress_update((gs_progress *)user, (double)done);
 }
 
-static int msaa_samples;
 
 static int apply_options(gs_scene *sc, gs_error *err)
 {
-    msaa_samples = 0;
+    gs_render_settings *rs = &sc->render;
     if (opt_msaa) {
         if (strcmp(opt_msaa, "1") && strcmp(opt_msaa, "4"))
             return gs_error_set(err, GS_ERR_INPUT, "", 0, "--msaa", "'%s': give 1 or 4", opt_msaa);
-        msaa_samples = atoi(opt_msaa);
+        snprintf(rs->antialias, sizeof rs->antialias, "%s", opt_msaa[0] == '4' ? "msaa" : "none");
     }
-    gs_render_settings *rs = &sc->render;
     if (opt_png) rs->png_every = 1;
     if (opt_png_every) {
         char *end;
@@ -142,7 +141,6 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
                             .png_every = rs->png_every,
                             .progress = on_frame,
                             .progress_user = &prog,
-                            .msaa = msaa_samples,
                             .stop = gs_interrupted};
     gs_record rec;
     gs_record_init(&rec);

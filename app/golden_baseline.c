@@ -40,8 +40,10 @@ static void write_identity(FILE *f, const gs_golden_identity *id)
     write_string(f, id->gl_renderer);
     fprintf(f, ",\n    \"gl_version\": ");
     write_string(f, id->gl_version);
-    fprintf(f, ",\n    \"mesa\": \"%s\",\n    \"llvm\": \"%s\",\n    \"backend\": \"%s\",\n    \"msaa\": %d\n  },\n",
-            id->mesa, id->llvm, id->backend, id->msaa);
+    fprintf(f,
+            ",\n    \"mesa\": \"%s\",\n    \"llvm\": \"%s\",\n    \"backend\": \"%s\",\n    \"msaa\": %d,\n"
+            "    \"antialias\": \"%s\"\n  },\n",
+            id->mesa, id->llvm, id->backend, id->msaa, id->antialias);
 }
 
 static void write_frames(FILE *f, const gs_golden_baseline *b)
@@ -154,6 +156,11 @@ static int read_identity(const gs_ynode *root, const char *file, gs_golden_ident
         json_number(root, "identity.msaa", file, &msaa, err))
         return -1;
     id->msaa = (int)msaa;
+    /* baselines made before the FXAA pass have no antialias entry: they
+     * were multisampled (or not at all) */
+    if (gs_ytree_find(root, "identity.antialias"))
+        return json_copy(root, "identity.antialias", file, id->antialias, sizeof id->antialias, err);
+    snprintf(id->antialias, sizeof id->antialias, "%s", id->msaa > 1 ? "msaa" : "none");
     return 0;
 }
 

@@ -27,17 +27,19 @@ void gs_golden_identity_from_renderer(gs_golden_identity *id, const gs_renderer 
     version_after(id->gl_renderer, "LLVM", id->llvm, sizeof id->llvm);
     snprintf(id->backend, sizeof id->backend, "%s", backend == GS_GL_BACKEND_EGL ? "egl" : "osmesa");
     id->msaa = gs_renderer_samples(r);
+    snprintf(id->antialias, sizeof id->antialias, "%s", gs_aa_mode_name(gs_renderer_aa(r)));
 }
 
 int gs_golden_identity_equal(const gs_golden_identity *a, const gs_golden_identity *b)
 {
     return !strcmp(a->gl_renderer, b->gl_renderer) && !strcmp(a->gl_version, b->gl_version) &&
-           !strcmp(a->backend, b->backend) && a->msaa == b->msaa;
+           !strcmp(a->backend, b->backend) && a->msaa == b->msaa && !strcmp(a->antialias, b->antialias);
 }
 
 void gs_golden_identity_print(const gs_golden_identity *id, const char *label)
 {
-    printf("  %s: %s | %s | %s, %d samples\n", label, id->gl_renderer, id->gl_version, id->backend, id->msaa);
+    printf("  %s: %s | %s | %s, %s, %d samples\n", label, id->gl_renderer, id->gl_version, id->backend, id->antialias,
+           id->msaa);
 }
 
 #endif

@@ -1,5 +1,5 @@
 /* golden_identity: which renderer made a set of frames (GL_RENDERER,
- * GL_VERSION with the Mesa and LLVM versions, backend, MSAA samples). When a
+ * GL_VERSION with the Mesa and LLVM versions, backend, anti-aliasing and MSAA samples). When a
  * run's identity equals its baseline's, llvmpipe is deterministic and exact
  * hashes must match; otherwise pixels may legitimately move. */
 #ifndef GS_GOLDEN_IDENTITY_H
@@ -13,6 +13,7 @@
 typedef struct gs_golden_identity {
     char gl_renderer[256], gl_version[256], mesa[64], llvm[64], backend[16];
     int msaa;
+    char antialias[8]; /* fxaa | msaa | none (render/post_aa.h) */
 } gs_golden_identity;
 
 void gs_golden_identity_from_renderer(gs_golden_identity *id, const gs_renderer *r, gs_gl_backend backend);

@@ -3,7 +3,9 @@
  * its own thread), for a scene at its render: size (default
  * scenes/demo.yaml at 1280x720).
  *
- *   bench_render [SCENE] [SECONDS] [--msaa N] [--set key=value ...]
+ *   bench_render [SCENE] [SECONDS] [--aa fxaa|msaa|none] [--set key=value ...]
+ *   (--msaa 4 = --aa msaa, --msaa 1 = --aa none; 1920x1080:
+ *    --set render.width=1920 --set render.height=1080)
  *
  * SECONDS (default 10) of the scene are used for each measurement. Results
  * go to stdout; numbers for this machine are in README and docs/render.md. */
@@ -37,10 +39,12 @@ int main(int argc, char **argv)
     const char *scene = argc > 1 ? argv[1] : "scenes/demo.yaml";
     double seconds = argc > 2 ? atof(argv[2]) : 10.0;
     const char *sets[32];
-    int nsets = 0, msaa = 0;
+    int nsets = 0;
+    const char *aa = NULL;
     for (int i = 3; i + 1 < argc && nsets < 32; i += 2) {
         if (!strcmp(argv[i], "--set")) sets[nsets++] = argv[i + 1];
-        if (!strcmp(argv[i], "--msaa")) msaa = atoi(argv[i + 1]);
+        if (!strcmp(argv[i], "--aa")) aa = argv[i + 1];
+        if (!strcmp(argv[i], "--msaa")) aa = atoi(argv[i + 1]) > 1 ? "msaa" : "none";
     }
     gs_scene sc;
     gs_error err;
@@ -48,6 +52,7 @@ int main(int argc, char **argv)
     if (gs_scene_load(&sc, scene, sets, nsets, &err)) die(&err);
     if (seconds < sc.sim.duration_s) sc.sim.duration_s = seconds;
     gs_render_settings rs = sc.render;
+    if (aa) snprintf(rs.antialias, sizeof rs.antialias, "%s", aa);
     rs.start_s = rs.end_s = 0;
     int fps = rs.fps > 0 ? (int)rs.fps : 30;
     long nframes = gs_render_frame_count(&rs, &sc.sim, NULL);
@@ -77,7 +82,6 @@ int main(int argc, char **argv)
     gs_render_desc rd;
     if (gs_render_desc_from_settings(&rs, &sc.sim, &rd, &err)) die(&err);
     rd.title = sc.name;
-    rd.msaa = msaa;
     gs_renderer *r = gs_renderer_make(&rd, &err);
     if (!r) die(&err);
     size_t frame_bytes = (size_t)rd.width * (size_t)rd.height * 4;
@@ -89,8 +93,9 @@ int main(int argc, char **argv)
         if (k < KEEP) memcpy(kept + (size_t)k * frame_bytes, px, frame_bytes);
     }
     t_render = now() - t_render;
-    printf("renderer: %s | %s | MSAA %dx | sea %d x %d nodes\n", gs_renderer_gl_renderer(r), gs_renderer_gl_version(r),
-           gs_renderer_samples(r), rd.sea.nodes ? rd.sea.nodes : 181, rd.sea.nodes ? rd.sea.nodes : 181);
+    printf("renderer: %s | %s | anti-aliasing %s (%d samples) | sea %d x %d nodes\n", gs_renderer_gl_renderer(r),
+           gs_renderer_gl_version(r), gs_aa_mode_name(gs_renderer_aa(r)), gs_renderer_samples(r),
+           rd.sea.nodes ? rd.sea.nodes : 181, rd.sea.nodes ? rd.sea.nodes : 181);
     gs_renderer_free(r);
 
     /* 3. encode alone (the rendered frames, cycled) */
@@ -115,11 +120,8 @@ int main(int argc, char **argv)
     /* 4. the whole pipeline, as `glidesim render` runs it */
     gs_record rec;
     gs_record_init(&rec);
-    gs_render_run_desc d = {.sim = &sc.sim,
-                            .settings = &rs,
-                            .title = sc.name,
-                            .video_path = "/tmp/bench_render_pipeline.mp4",
-                            .msaa = msaa};
+    gs_render_run_desc d = {
+        .sim = &sc.sim, .settings = &rs, .title = sc.name, .video_path = "/tmp/bench_render_pipeline.mp4"};
     gs_render_run_result res;
     if (gs_render_run(&d, &rec, &res, &err)) die(&err);
     gs_record_free(&rec);

@@ -20,6 +20,7 @@
 #include "cable_shape.h"
 #include "camera.h"
 #include "gl_context.h"
+#include "post_aa.h"
 #include "sea_mesh.h"
 
 /* Composition hook (issue 4: figure insets): called with the finished frame
@@ -31,7 +32,8 @@ typedef struct gs_render_desc {
     gs_gl_backend backend;
     gs_camera_desc camera;
     gs_sea_mesh_desc sea;
-    int msaa;                  /* samples: 0 -> min(4, GL_MAX_SAMPLES); 1 = none */
+    gs_aa_mode aa;             /* anti-aliasing: 0 -> FXAA (post-process) */
+    int msaa;                  /* samples with GS_AA_MSAA: 0 -> 4 (clamped to GL_MAX_SAMPLES) */
     double tension_max_n;      /* top of the colour bar; 0 -> 1000 */
     double sun_elevation_deg;  /* 0 -> 40 */
     double sun_azimuth_deg;    /* compass bearing of the sun; 0 -> 140 (south-east) */
@@ -67,6 +69,8 @@ void gs_renderer_reset(gs_renderer *r);
 const char *gs_renderer_gl_renderer(const gs_renderer *r);
 const char *gs_renderer_gl_version(const gs_renderer *r);
 int gs_renderer_samples(const gs_renderer *r);
+/* The anti-aliasing in effect (MSAA falls back to none without samples). */
+gs_aa_mode gs_renderer_aa(const gs_renderer *r);
 
 /* Viridis colour map (van der Walt & Smith), t in [0, 1] -> RGB in [0, 1]. */
 void gs_viridis(double t, double rgb[3]);

@@ -36,6 +36,9 @@ int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc
     if (rs->layout[0] && strcmp(rs->layout, "plain") && strcmp(rs->layout, "figure"))
         return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.layout", "unknown layout '%s' (plain, figure)",
                             rs->layout);
+    if (gs_aa_mode_parse(rs->antialias, &d->aa) != 0)
+        return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.antialias",
+                            "unknown anti-aliasing '%s' (fxaa, msaa, none)", rs->antialias);
     d->camera.distance_m = rs->camera_distance_m;
     d->camera.elevation_deg = rs->camera_elevation_deg;
     d->camera.azimuth_deg = rs->camera_azimuth_deg;
@@ -144,7 +147,6 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     rd.title = d->title;
     rd.overlay = d->overlay;
     rd.overlay_user = d->overlay_user;
-    rd.msaa = d->msaa;
     int fps = (int)floor((d->settings->fps > 0 ? d->settings->fps : 30.0) + 0.5);
     double t0;
     long nframes = gs_render_frame_count(d->settings, d->sim, &t0);

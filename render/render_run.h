@@ -32,7 +32,6 @@ typedef struct gs_render_run_desc {
     void *progress_user;
     gs_frame_overlay_fn overlay;
     void *overlay_user;
-    int msaa; /* samples: 0 -> 4 (clamped to GL_MAX_SAMPLES); 1 = none */
     /* polled before each frame; nonzero stops the run (it then fails with
      * "interrupted", the frames so far encoded and the video finished) */
     int (*stop)(void);

@@ -1,6 +1,6 @@
 /* renderer: one frame = pose the bodies from the sample, evaluate the sea
- * around the float, draw into a multisampled FBO, resolve, read back, add the
- * HUD and any overlay. */
+ * around the float, draw into the frame's target, anti-alias and read back
+ * (post_aa), add the HUD and any overlay. */
 #include <cglm/cglm.h>
 #include <math.h>
 #include <pthread.h>
@@ -30,9 +30,7 @@ struct gs_renderer {
     gs_camera cam;
     gs_hud *hud;
     gs_vehicle vehicle;
-    int samples;
-    GLuint fbo_ms, rb_color_ms, rb_depth_ms, fbo_resolve, rb_resolve;
-    uint8_t *readback;
+    gs_post post;
     double trail_ned[GS_TRAIL_MAX][2];
     int trail_n;
     double trail_last_t_s;
@@ -45,38 +43,6 @@ struct gs_renderer {
     gs_tube_piece *tube_pieces;
     int tube_cap_rings, tube_cap_pieces;
 };
-
-static int make_fbos(gs_renderer *r, gs_error *err)
-{
-    int w = r->desc.width, h = r->desc.height;
-    GLint max_samples = 1;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    int want = r->desc.msaa > 0 ? r->desc.msaa : 4;
-    r->samples = want < max_samples ? want : max_samples;
-    if (r->samples < 1) r->samples = 1;
-    glGenFramebuffers(1, &r->fbo_ms);
-    glGenRenderbuffers(1, &r->rb_color_ms);
-    glGenRenderbuffers(1, &r->rb_depth_ms);
-    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color_ms);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples > 1 ? r->samples : 0, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color_ms);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth_ms);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples > 1 ? r->samples : 0, GL_DEPTH24_STENCIL8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth_ms);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "render", "multisampled framebuffer incomplete (%d samples)",
-                            r->samples);
-    glGenFramebuffers(1, &r->fbo_resolve);
-    glGenRenderbuffers(1, &r->rb_resolve);
-    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_resolve);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_resolve);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_resolve);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "render", "resolve framebuffer incomplete");
-    return 0;
-}
 
 gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
 {
@@ -97,16 +63,16 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
     if (r->desc.tension_max_n <= 0) r->desc.tension_max_n = 1000.0;
     double sun_el = (desc->sun_elevation_deg != 0 ? desc->sun_elevation_deg : 40.0) * GS_DEG;
     double sun_az = (desc->sun_azimuth_deg != 0 ? desc->sun_azimuth_deg : 140.0) * GS_DEG;
-    r->readback = malloc((size_t)desc->width * (size_t)desc->height * 4);
     r->trail_gl = malloc(sizeof(float) * 3 * GS_TRAIL_MAX);
-    if (!r->readback || !r->trail_gl || gs_sea_mesh_make(&r->sea, &desc->sea) != 0 ||
-        gs_sea_mesh_make(&r->sea_next, &desc->sea) != 0) {
+    if (!r->trail_gl || gs_sea_mesh_make(&r->sea, &desc->sea) != 0 || gs_sea_mesh_make(&r->sea_next, &desc->sea) != 0) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
         goto fail;
     }
     gs_gl_context_desc cd = {.backend = desc->backend, .width = 16, .height = 16};
     if (!(r->ctx = gs_gl_context_make(&cd, err))) goto fail;
-    if (gs_scene_gl_make(&r->gl, &r->sea, sun_el, sun_az, err) != 0 || make_fbos(r, err) != 0) goto fail;
+    if (gs_scene_gl_make(&r->gl, &r->sea, sun_el, sun_az, err) != 0 ||
+        gs_post_make(&r->post, desc->width, desc->height, desc->aa, desc->msaa, err) != 0)
+        goto fail;
     gs_camera_desc cd_cam = desc->camera;
     if (cd_cam.cable_length_m <= 0) cd_cam.cable_length_m = r->vehicle.umbilical.length_m;
     gs_camera_init(&r->cam, &cd_cam, desc->width, desc->height);
@@ -135,15 +101,12 @@ void gs_renderer_free(gs_renderer *r)
     if (r->ctx) {
         gs_gl_context_make_current(r->ctx);
         gs_scene_gl_free(&r->gl);
-        GLuint fb[2] = {r->fbo_ms, r->fbo_resolve}, rb[3] = {r->rb_color_ms, r->rb_depth_ms, r->rb_resolve};
-        glDeleteFramebuffers(2, fb);
-        glDeleteRenderbuffers(3, rb);
+        gs_post_free(&r->post);
         gs_gl_context_free(r->ctx);
     }
     gs_hud_free(r->hud);
     gs_sea_mesh_free(&r->sea);
     gs_sea_mesh_free(&r->sea_next);
-    free(r->readback);
     free(r->trail_gl);
     gs_cable_frame_free(&r->cable);
     free(r->line_ned);
@@ -155,7 +118,8 @@ void gs_renderer_free(gs_renderer *r)
 const gs_camera *gs_renderer_camera(const gs_renderer *r) { return &r->cam; }
 const char *gs_renderer_gl_renderer(const gs_renderer *r) { return gs_gl_context_renderer(r->ctx); }
 const char *gs_renderer_gl_version(const gs_renderer *r) { return gs_gl_context_version(r->ctx); }
-int gs_renderer_samples(const gs_renderer *r) { return r->samples; }
+int gs_renderer_samples(const gs_renderer *r) { return r->post.samples; }
+gs_aa_mode gs_renderer_aa(const gs_renderer *r) { return r->post.mode; }
 
 void gs_renderer_reset(gs_renderer *r)
 {
@@ -464,8 +428,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
     if (build_tube(r, s, sfa, sga, &tube, err)) return -1;
     int trail = r->cam.desc.kind == GS_CAMERA_TOP ? update_trail(r, s) : 0;
 
-    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
-    glViewport(0, 0, w, h);
+    gs_post_begin(&r->post);
     /* WATER_DEEP of shaders/common.glsl (under water: its darker half) */
     if (r->cam.eye_gl[1] < 0.0)
         glClearColor(0.012f, 0.078f, 0.12f, 1.0f);
@@ -474,17 +437,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gs_scene_gl_draw(&r->gl, &r->cam, items, n, &tube, trail ? r->trail_gl : NULL, trail);
     if (next) start_prefetch(r, wf, next);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_resolve);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r->readback);
-    GLenum e = glGetError();
-    if (e != GL_NO_ERROR) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "OpenGL error 0x%x while drawing", e);
-    /* GL rows are bottom-up; frames are top-down (PNG, video) */
-    size_t row = (size_t)w * 4;
-    for (int y = 0; y < h; y++) memcpy(rgba + (size_t)y * row, r->readback + (size_t)(h - 1 - y) * row, row);
+    if (gs_post_finish(&r->post, rgba, err) != 0) return -1;
     if (r->hud) {
         /* plan view: metres per pixel on the still-water plane */
         double mpp = 0.0;

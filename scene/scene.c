@@ -62,6 +62,7 @@ static const char *const PROFILES[] = {"power_law", "uniform", NULL};
 static const char *const CAMERAS[] = {"follow", "side", "top", "underwater", "umbilical", NULL};
 static const char *const BACKENDS[] = {"osmesa", "egl", NULL};
 static const char *const LAYOUTS[] = {"plain", "figure", NULL};
+static const char *const ANTIALIAS[] = {"fxaa", "msaa", "none", NULL};
 
 /* Every scene key (docs/scenes.md documents each one). Ranges are in file
  * units and are the plausible span, not the sim's hard limits. */
@@ -132,6 +133,7 @@ static const gs_key_spec SCENE_KEYS[] = {
     STR("render.preset", render.preset),
     CHOICE("render.backend", render.backend, BACKENDS),
     CHOICE("render.layout", render.layout, LAYOUTS),
+    CHOICE("render.antialias", render.antialias, ANTIALIAS),
     NUM("render.tension_max_n", render.tension_max_n, 0, 1e7, OPEN_LO),
     NUM("render.start_s", render.start_s, 0, 1e6, 0),
     NUM("render.end_s", render.end_s, 0, 1e6, OPEN_LO),
@@ -423,6 +425,7 @@ gs_render_settings gs_render_settings_resolve(const gs_render_settings *r)
     if (!o.preset[0]) snprintf(o.preset, sizeof o.preset, "veryfast");
     if (!o.backend[0]) snprintf(o.backend, sizeof o.backend, "osmesa");
     if (!o.layout[0]) snprintf(o.layout, sizeof o.layout, "plain");
+    if (!o.antialias[0]) snprintf(o.antialias, sizeof o.antialias, "fxaa");
     if (!(o.tension_max_n > 0)) o.tension_max_n = 1000;
     return o;
 }

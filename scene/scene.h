@@ -26,6 +26,7 @@ typedef struct gs_render_settings {
     char preset[32];             /* "" -> veryfast */
     char backend[16];            /* osmesa | egl; "" -> osmesa */
     char layout[16];             /* plain | figure; "" -> plain */
+    char antialias[8];           /* fxaa | msaa | none; "" -> fxaa */
     double tension_max_n;        /* top of the umbilical's colour bar; 0 -> 1000 N */
     double start_s, end_s;       /* rendered time span; 0/0 -> the whole run */
 } gs_render_settings;

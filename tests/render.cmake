@@ -16,6 +16,9 @@ if(TARGET gs_render)
   gs_add_test(test_render_cable SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cable.c LIBS gs_render)
   set_property(TEST test_render_cable APPEND PROPERTY ENVIRONMENT
                "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_render_lsan.supp")
+  gs_add_test(test_render_post SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_post.c LIBS gs_render)
+  set_property(TEST test_render_post APPEND PROPERTY ENVIRONMENT
+               "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_render_lsan.supp")
   gs_add_test(test_render_figure SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_figure.c LIBS gs_render)
   set_property(TEST test_render_figure APPEND PROPERTY ENVIRONMENT
                "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_render_lsan.supp")
