@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cable_track.h"
 #include "scene.h"
 
 int gs_golden_mutation_parse(const char *name, gs_golden_mutation *out)
@@ -137,13 +138,29 @@ static void mutate_water_shift(gs_image *img)
     }
 }
 
+/* The simulated cable at t (a model with a shape of its own), interpolated
+ * between the recorded frames as the samples are; none for the spring. */
+static int cable_at(gs_renderer *r, const gs_sim *sim, const gs_record *rec, double t, gs_error *err)
+{
+    if (!gs_umbilical_has_shape(gs_sim_umbilical(sim))) return gs_renderer_set_cable(r, NULL, err);
+    gs_cable_frame f;
+    gs_cable_frame_init(&f);
+    int rc = gs_cable_frame_at(&f, &rec->cable, t) == 0
+                 ? gs_renderer_set_cable(r, &f, err)
+                 : gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "no cable record");
+    gs_cable_frame_free(&f);
+    return rc;
+}
+
 /* Renders out->nframes frames at out->t_s from the recorded run. */
 static int render_frames(gs_renderer *r, const gs_scene *sc, const gs_golden_case_desc *d, const gs_record *rec,
-                         const gs_wave_field *wf, gs_golden_frames *out, gs_error *err)
+                         const gs_sim *sim, gs_golden_frames *out, gs_error *err)
 {
+    const gs_wave_field *wf = gs_sim_get_wave_field(sim);
     for (int i = 0; i < out->nframes; i++) {
         gs_sample s;
         sample_at(rec, sc->sim.output_period_s, out->t_s[i], &s);
+        if (cable_at(r, sim, rec, out->t_s[i], err)) return -1;
         if (d->mutation == GS_GOLDEN_MUT_MOVE_FLOAT) s.sf.north_m += d->move_cm / 100.0;
         gs_image *img = &out->frames[i];
         if (gs_image_make(img, sc->render.width, sc->render.height, err) ||
@@ -156,12 +173,12 @@ static int render_frames(gs_renderer *r, const gs_scene *sc, const gs_golden_cas
 }
 
 static int render_record(const gs_render_desc *rd, const gs_scene *sc, const gs_golden_case_desc *d,
-                         const gs_record *rec, const gs_wave_field *wf, gs_golden_frames *out, gs_error *err)
+                         const gs_record *rec, const gs_sim *sim, gs_golden_frames *out, gs_error *err)
 {
     gs_renderer *r = gs_renderer_make(rd, err);
     if (!r) return -1;
     gs_golden_identity_from_renderer(&out->id, r, rd->backend);
-    int rc = render_frames(r, sc, d, rec, wf, out, err);
+    int rc = render_frames(r, sc, d, rec, sim, out, err);
     gs_renderer_free(r);
     return rc;
 }
@@ -175,7 +192,7 @@ static int render_scene(const gs_scene *sc, const gs_golden_case_desc *d, gs_gol
     gs_sim *sim;
     if (n <= 0 || render_desc_from_scene(sc, d->backend, &rd, err) || !(sim = run_sim(sc, &rec, err))) return -1;
     out->nframes = n;
-    int rc = render_record(&rd, sc, d, &rec, gs_sim_get_wave_field(sim), out, err);
+    int rc = render_record(&rd, sc, d, &rec, sim, out, err);
     gs_record_free(&rec);
     gs_sim_free(sim);
     return rc;

@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "../sim/constants.h"
+#include "cable_track.h"
 #include "figure_layout.h"
 #include "frame_queue.h"
 #include "render_run.h"
@@ -82,20 +83,23 @@ static gs_figure_layout *figure_layout_for(const gs_sim_desc *simd, int width, i
     return fl;
 }
 
-/* Steps the sim, keeping the samples on both sides of the wanted time. */
+/* Steps the sim, keeping the samples (and the cable) on both sides of the
+ * wanted time. */
 typedef struct stepper {
     gs_sim *sim;
     gs_record *rec;
     long out_every;
     gs_sample prev, cur;
+    gs_cable_track cable;
 } stepper;
 
-static int stepper_record(stepper *st, gs_error *err)
+static int stepper_record(stepper *st, int stepped, gs_error *err)
 {
     gs_sim_sample(st->sim, &st->cur);
-    if (st->rec && gs_sim_step_count(st->sim) % st->out_every == 0 && gs_record_push(st->rec, &st->cur))
+    int output = gs_sim_step_count(st->sim) % st->out_every == 0;
+    if (st->rec && output && gs_record_push(st->rec, &st->cur))
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory for the record");
-    return 0;
+    return gs_cable_track_record(&st->cable, &st->cur, st->rec, stepped, output, err);
 }
 
 static int stepper_start(stepper *st, gs_sim *sim, gs_record *rec, gs_error *err)
@@ -105,7 +109,7 @@ static int stepper_start(stepper *st, gs_sim *sim, gs_record *rec, gs_error *err
     st->rec = rec;
     st->out_every = (long)floor(d->output_period_s / d->dt_s + 0.5);
     if (st->out_every < 1) st->out_every = 1;
-    if (stepper_record(st, err)) return -1;
+    if (gs_cable_track_start(&st->cable, sim, rec, err) || stepper_record(st, 0, err)) return -1;
     st->prev = st->cur;
     return 0;
 }
@@ -114,20 +118,22 @@ static int stepper_step(stepper *st, gs_error *err)
 {
     st->prev = st->cur;
     if (gs_sim_step(st->sim, err)) return -1;
-    return stepper_record(st, err);
+    return stepper_record(st, 1, err);
 }
 
-/* Advances until cur.t >= t (or the end) and interpolates. */
-static int stepper_sample_at(stepper *st, double t, gs_sample *out, gs_error *err)
+/* Advances until cur.t >= t (or the end) and interpolates; the cable
+ * (when its model has a shape, and cable is not NULL) the same way. */
+static int stepper_sample_at(stepper *st, double t, gs_sample *out, gs_cable_frame *cable, gs_error *err)
 {
     while (st->cur.t_s < t - 1e-9 && !gs_sim_done(st->sim))
         if (stepper_step(st, err)) return -1;
-    if (st->cur.t_s <= t + 1e-9 || st->prev.t_s >= st->cur.t_s)
+    int at_cur = st->cur.t_s <= t + 1e-9 || st->prev.t_s >= st->cur.t_s;
+    if (at_cur)
         *out = st->cur;
     else
         gs_sample_lerp(&st->prev, &st->cur, t, out);
     out->t_s = t;
-    return 0;
+    return cable ? gs_cable_track_at(&st->cable, t, at_cur, cable, err) : 0;
 }
 
 static int stepper_finish(stepper *st, gs_error *err)
@@ -195,18 +201,23 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     snprintf(res->codec, sizeof res->codec, "%s", gs_frame_queue_codec(q));
 
     stepper st;
+    memset(&st, 0, sizeof st);
     int rc = stepper_start(&st, sim, rec, err);
     const gs_wave_field *wf = gs_sim_get_wave_field(sim);
     int every = d->png_every > 0 ? d->png_every : 1;
     gs_sample s, next;
-    if (rc == 0 && nframes > 0) rc = stepper_sample_at(&st, t0, &s, err);
+    gs_cable_frame cable, cable_next; /* the simulated cable at s and next */
+    gs_cable_frame_init(&cable);
+    gs_cable_frame_init(&cable_next);
+    if (rc == 0 && nframes > 0) rc = stepper_sample_at(&st, t0, &s, &cable, err);
     for (long k = 0; rc == 0 && k < nframes; k++) {
         if (d->stop && d->stop()) {
             rc = gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "interrupted");
             break;
         }
         int more = k + 1 < nframes;
-        if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, err)) != 0) break;
+        if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, &cable_next, err)) != 0) break;
+        if ((rc = gs_renderer_set_cable(r, &cable, err)) != 0) break;
         if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, view, err)) != 0) break;
         if (fig && (rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err)) != 0) break;
         char png[1100] = "";
@@ -218,8 +229,14 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
         res->frames = k + 1;
         if (d->progress) d->progress(d->progress_user, k + 1, nframes);
         s = next;
+        gs_cable_frame swap = cable;
+        cable = cable_next;
+        cable_next = swap;
     }
     if (rc == 0) rc = stepper_finish(&st, err);
+    gs_cable_frame_free(&cable);
+    gs_cable_frame_free(&cable_next);
+    gs_cable_track_free(&st.cable);
     gs_error qerr;
     memset(&qerr, 0, sizeof qerr);
     if (gs_frame_queue_finish(q, rc != 0, &qerr) != 0 && rc == 0) {
@@ -259,10 +276,16 @@ int gs_render_scene_frame(const gs_sim_desc *simd, const gs_render_settings *rs,
         rc = r ? 0 : -1;
     }
     stepper st;
+    memset(&st, 0, sizeof st);
     gs_sample s;
+    gs_cable_frame cable;
+    gs_cable_frame_init(&cable);
     if (rc == 0) rc = stepper_start(&st, sim, NULL, err);
-    if (rc == 0) rc = stepper_sample_at(&st, t, &s, err);
+    if (rc == 0) rc = stepper_sample_at(&st, t, &s, &cable, err);
+    if (rc == 0) rc = gs_renderer_set_cable(r, &cable, err);
     if (rc == 0) rc = gs_renderer_frame(r, gs_sim_get_wave_field(sim), &s, view, err);
+    gs_cable_frame_free(&cable);
+    gs_cable_track_free(&st.cable);
     if (rc == 0 && fig) rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err);
     if (view != rgba) free(view);
     gs_figure_layout_free(fig);

@@ -22,6 +22,7 @@
 #include "../render/cable_shape.h"
 #include "../render/png_write.h"
 #include "../render/render.h"
+#include "../render/render_run.h"
 #include "../sim/constants.h"
 
 enum { W = 640, H = 360, NSEG = 12 };
@@ -339,6 +340,54 @@ static void test_slack_pieces_dashed(void **state)
     gs_wave_field_free(&sc.wf);
 }
 
+/* `glidesim render`'s pipeline leaves the cable record `glidesim run`
+ * leaves (frames and per-step tensions, bit for bit), condition B sea. */
+static void test_render_run_cable_record(void **state)
+{
+    (void)state;
+    gs_sim_desc d;
+    memset(&d, 0, sizeof d);
+    d.duration_s = 1.5;
+    d.seed = 4;
+    d.sea.hs_m = 1.25;
+    d.sea.peak_frequency_rad_s = 0.84;
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_sim *sim = gs_sim_make(&d, &err);
+    assert_non_null(sim);
+    gs_record a, b;
+    gs_record_init(&a);
+    gs_record_init(&b);
+    assert_int_equal(gs_sim_run(sim, &a, NULL, NULL, &err), 0);
+    gs_sim_free(sim);
+    gs_render_settings rs;
+    memset(&rs, 0, sizeof rs);
+    rs.width = 64;
+    rs.height = 36;
+    rs.fps = 4;
+    snprintf(rs.camera, sizeof rs.camera, "umbilical");
+    gs_render_run_desc rd = {.sim = &d, .settings = &rs};
+    gs_render_run_result res;
+    assert_int_equal(gs_render_run(&rd, &b, &res, &err), 0);
+    assert_int_equal(res.frames, 6);
+    const gs_cable_record *ca = &a.cable, *cb = &b.cable;
+    assert_true(ca->n_frames > 10 && ca->n_steps > 100);
+    assert_int_equal(cb->n_nodes, ca->n_nodes);
+    assert_int_equal(cb->n_frames, ca->n_frames);
+    assert_int_equal(cb->n_steps, ca->n_steps);
+    size_t nn = (size_t)ca->n_nodes;
+    assert_memory_equal(cb->frame_t_s, ca->frame_t_s, ca->n_frames * sizeof(double));
+    assert_memory_equal(cb->node_ned_m, ca->node_ned_m, ca->n_frames * 3 * nn * sizeof(double));
+    assert_memory_equal(cb->segment_tension_n, ca->segment_tension_n, ca->n_frames * (nn - 1) * sizeof(double));
+    assert_memory_equal(cb->segment_strain, ca->segment_strain, ca->n_frames * (nn - 1) * sizeof(double));
+    assert_memory_equal(cb->step_t_s, ca->step_t_s, ca->n_steps * sizeof(double));
+    assert_memory_equal(cb->tension_top_n, ca->tension_top_n, ca->n_steps * sizeof(double));
+    assert_memory_equal(cb->tension_bottom_n, ca->tension_bottom_n, ca->n_steps * sizeof(double));
+    assert_memory_equal(cb->tension_min_n, ca->tension_min_n, ca->n_steps * sizeof(double));
+    gs_record_free(&a);
+    gs_record_free(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -348,6 +397,7 @@ int main(void)
         cmocka_unit_test(test_tube_through_nodes),
         cmocka_unit_test(test_piece_colour_follows_its_tension),
         cmocka_unit_test(test_slack_pieces_dashed),
+        cmocka_unit_test(test_render_run_cable_record),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
