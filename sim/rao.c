@@ -87,23 +87,44 @@ static void table_finish(gs_rao_table *t, const gs_wave_field *wf);
 int gs_rao_table_make_box(gs_rao_table *t, const gs_wave_field *wf, const gs_vehicle *v, int diffraction, gs_error *err)
 {
     if (table_alloc(t, wf->n, err)) return -1;
-    for (int h = 0; h < t->n_head; h++)
-        for (int i = 0; i < wf->n; i++) {
-            double re[GS_MODES], im[GS_MODES];
-            gs_rao_box(wf->omega_rad_s[i], h * t->d_head_rad, v, diffraction, re, im);
-            for (int m = 0; m < GS_MODES; m++) {
-                t->re[idx(t, h, m, i)] = re[m];
-                t->im[idx(t, h, m, i)] = im[m];
-            }
-        }
+    t->row_ready = calloc((size_t)t->n_head, 1);
+    if (!t->row_ready) {
+        gs_rao_table_free(t);
+        return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for the RAO table");
+    }
+    t->wf = wf;
+    t->vehicle = *v;
+    t->diffraction = diffraction;
     table_finish(t, wf);
     return 0;
+}
+
+/* Row h of a box table: the transfer functions at heading h times the
+ * amplitudes, the same operations in the same order as for a whole table. */
+static void box_row_fill(const gs_rao_table *t, int h)
+{
+    const gs_wave_field *wf = t->wf;
+    for (int i = 0; i < wf->n; i++) {
+        double re[GS_MODES], im[GS_MODES];
+        gs_rao_box(wf->omega_rad_s[i], h * t->d_head_rad, &t->vehicle, t->diffraction, re, im);
+        for (int m = 0; m < GS_MODES; m++) {
+            t->re[idx(t, h, m, i)] = re[m] * wf->amp_m[i];
+            t->im[idx(t, h, m, i)] = im[m] * wf->amp_m[i];
+        }
+    }
+    t->row_ready[h] = 1;
+}
+
+static inline void row_need(const gs_rao_table *t, int h)
+{
+    if (t->row_ready && !t->row_ready[h]) box_row_fill(t, h);
 }
 
 void gs_rao_table_free(gs_rao_table *t)
 {
     free(t->re);
     free(t->im);
+    free(t->row_ready);
     memset(t, 0, sizeof *t);
 }
 
@@ -143,6 +164,8 @@ void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi, c
         int h0, h1;
         double w1;
         gs_rao_head_weights(t, wf->dir_rad[0] - psi, &h0, &h1, &w1);
+        row_need(t, h0);
+        row_need(t, h1);
         for (int m = 0; m < GS_MODES; m++) {
             double f0 = dot_re(n, t->re + idx(t, h0, m, 0), t->im + idx(t, h0, m, 0), cph, sph);
             double f1 = dot_re(n, t->re + idx(t, h1, m, 0), t->im + idx(t, h1, m, 0), cph, sph);
@@ -156,6 +179,8 @@ void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi, c
         int h0, h1;
         double w1;
         gs_rao_head_weights(t, wf->dir_rad[i] - psi, &h0, &h1, &w1);
+        row_need(t, h0);
+        row_need(t, h1);
         double w0 = 1.0 - w1;
         for (int m = 0; m < GS_MODES; m++) {
             double re = w0 * t->re[idx(t, h0, m, i)] + w1 * t->re[idx(t, h1, m, i)];
@@ -166,14 +191,24 @@ void gs_rao_forces(const gs_rao_table *t, const gs_wave_field *wf, double psi, c
     for (int m = 0; m < GS_MODES; m++) f[m] = (acc[m][0] + acc[m][1]) + (acc[m][2] + acc[m][3]);
 }
 
-const double *gs_rao_row_re(const gs_rao_table *t, int head, int mode) { return t->re + idx(t, head, mode, 0); }
-const double *gs_rao_row_im(const gs_rao_table *t, int head, int mode) { return t->im + idx(t, head, mode, 0); }
+const double *gs_rao_row_re(const gs_rao_table *t, int head, int mode)
+{
+    row_need(t, head);
+    return t->re + idx(t, head, mode, 0);
+}
+
+const double *gs_rao_row_im(const gs_rao_table *t, int head, int mode)
+{
+    row_need(t, head);
+    return t->im + idx(t, head, mode, 0);
+}
 
 /* Scales the table by the component amplitudes (the sums then need only the
- * phases) and notes whether the sea is long-crested. */
+ * phases; box rows are scaled as they are filled) and notes whether the sea
+ * is long-crested. */
 static void table_finish(gs_rao_table *t, const gs_wave_field *wf)
 {
-    for (int h = 0; h < t->n_head; h++)
+    for (int h = 0; h < t->n_head && !t->row_ready; h++)
         for (int m = 0; m < GS_MODES; m++)
             for (int i = 0; i < wf->n; i++) {
                 t->re[idx(t, h, m, i)] *= wf->amp_m[i];

@@ -23,6 +23,15 @@ typedef struct gs_rao_table {
     double d_head_rad;
     double *re, *im;   /* a_i H: [head][mode][comp], scaled by the amplitude */
     int one_direction; /* every component travels the same way */
+    /* Box tables fill a heading row when it is first read (through the
+     * functions below): a run visits a few of the 180 rows, and building all
+     * of them was most of a short run's time. The values are those of the
+     * whole table built at once, bit for bit. NULL: every row is filled. A
+     * table belongs to one simulation (rows are filled without locks). */
+    unsigned char *row_ready; /* [head] */
+    const gs_wave_field *wf;  /* the components (box tables) */
+    gs_vehicle vehicle;
+    int diffraction;
 } gs_rao_table;
 
 /* The built-in closed-form Froude-Krylov box (L x B x static draft) with the
