@@ -1,11 +1,14 @@
 /* bench_startup: what a glidesim process costs from exec to exit, per
  * command: wall time and peak resident memory (median of several runs, each a
- * fresh process: fork, exec, wait4), and the number of shared libraries the
+ * fresh process: fork, exec, wait4), the CPU time it used (user + system,
+ * less disturbed by other work on the machine than wall time), and the
+ * number of shared libraries the
  * dynamic loader mapped (counted once per command from LD_DEBUG=files, so
  * libraries loaded late with dlopen count too). Memory and library counts do
  * not depend on how busy the machine is; wall times do.
  * For the 200 s run it also times the simulation alone in this process (load,
- * set up, integrate: what bench_sim measures) to show the process overhead.
+ * set up, integrate: what bench_sim measures), wall and CPU, to show what
+ * the process adds.
  * Usage: bench_startup [GLIDESIM] [REPEATS]  (default build/glidesim, 7);
  * run from the source folder (it reads scenes/ and tests/golden/). */
 #define _POSIX_C_SOURCE 200809L
@@ -23,7 +26,7 @@
 #include "scene.h"
 
 #define MAX_REPEATS 64
-#define SCENE_B "scenes/paper/turning_B.yaml"
+#define SCENE_B     "scenes/paper/turning_B.yaml"
 
 typedef struct bench_case {
     const char *label;
@@ -46,7 +49,7 @@ static int cmp(const void *a, const void *b)
 /* Runs PROG ARGV once with stdout/stderr to /dev/null; LD_DEBUG_FILE set
  * makes the loader log the objects it maps there. Returns the exit status
  * (-1 on failure to run), the wall time and the peak RSS in KiB. */
-static int run_once(const char *prog, const char *const *args, const char *ld_debug_file, double *wall_s,
+static int run_once(const char *prog, const char *const *args, const char *ld_debug_file, double *wall_s, double *cpu_s,
                     long *maxrss_kib, pid_t *child)
 {
     const char *argv[16];
@@ -76,6 +79,8 @@ static int run_once(const char *prog, const char *const *args, const char *ld_de
     if (wait4(pid, &status, 0, &ru) != pid) return -1;
     *wall_s = now_s() - t0;
     *maxrss_kib = ru.ru_maxrss;
+    *cpu_s = (double)ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
+             1e-6 * ru.ru_stime.tv_usec;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -85,10 +90,10 @@ static int count_libraries(const char *prog, const char *const *args)
 {
     char base[64], path[96];
     snprintf(base, sizeof base, "/tmp/bench_startup_ld.%d", (int)getpid());
-    double w;
+    double w, c;
     long m;
     pid_t pid;
-    if (run_once(prog, args, base, &w, &m, &pid) < 0) return -1;
+    if (run_once(prog, args, base, &w, &c, &m, &pid) < 0) return -1;
     /* the loader appends the child's process id to the file name */
     snprintf(path, sizeof path, "%s.%d", base, (int)pid);
     FILE *f = fopen(path, "r");
@@ -103,25 +108,37 @@ static int count_libraries(const char *prog, const char *const *args)
 }
 
 /* The simulation alone, in this process: scene load + gs_sim_make + run. */
-static double sim_alone_s(const char *scene, int repeats)
+static double cpu_now_s(void)
 {
-    double t[MAX_REPEATS];
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Median wall and CPU time of the simulation alone; 0 or -1. */
+static int sim_alone_s(const char *scene, int repeats, double *wall_s, double *cpu_s)
+{
+    double t[MAX_REPEATS], c[MAX_REPEATS];
     for (int k = 0; k < repeats; k++) {
         gs_scene sc;
         gs_error err;
-        double t0 = now_s();
+        double t0 = now_s(), c0 = cpu_now_s();
         if (gs_scene_load(&sc, scene, NULL, 0, &err)) return -1;
         gs_sim *sim = gs_sim_make(&sc.sim, &err);
         gs_record rec;
         gs_record_init(&rec);
         if (!sim || gs_sim_run(sim, &rec, NULL, NULL, &err)) return -1;
         t[k] = now_s() - t0;
+        c[k] = cpu_now_s() - c0;
         gs_record_free(&rec);
         gs_sim_free(sim);
         gs_scene_free(&sc);
     }
     qsort(t, (size_t)repeats, sizeof(double), cmp);
-    return t[repeats / 2];
+    qsort(c, (size_t)repeats, sizeof(double), cmp);
+    *wall_s = t[repeats / 2];
+    *cpu_s = c[repeats / 2];
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -130,8 +147,7 @@ int main(int argc, char **argv)
     int repeats = argc > 2 ? atoi(argv[2]) : 7;
     if (repeats < 1 || repeats > MAX_REPEATS) repeats = 7;
     if (access(prog, X_OK)) {
-        fprintf(stderr, "bench_startup: %s is not an executable (usage: bench_startup [GLIDESIM] [REPEATS])\n",
-                prog);
+        fprintf(stderr, "bench_startup: %s is not an executable (usage: bench_startup [GLIDESIM] [REPEATS])\n", prog);
         return 2;
     }
     char out[64];
@@ -146,13 +162,13 @@ int main(int argc, char **argv)
     };
     printf("%s, median of %d runs (wall time depends on the machine's load; memory and libraries do not)\n\n", prog,
            repeats);
-    printf("| command | wall (ms) | peak RSS (MiB) | shared libraries |\n|---|---|---|---|\n");
-    double run200_s = 0;
+    printf("| command | wall (ms) | CPU (ms) | peak RSS (MiB) | shared libraries |\n|---|---|---|---|---|\n");
+    double run200_s = 0, run200_cpu_s = 0;
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
-        double wall[MAX_REPEATS], rss[MAX_REPEATS];
+        double wall[MAX_REPEATS], cpu[MAX_REPEATS], rss[MAX_REPEATS];
         for (int k = 0; k < repeats; k++) {
             long kib;
-            int rc = run_once(prog, cases[c].argv, NULL, &wall[k], &kib, NULL);
+            int rc = run_once(prog, cases[c].argv, NULL, &wall[k], &cpu[k], &kib, NULL);
             if (rc != 0) {
                 fprintf(stderr, "bench_startup: '%s' exited with %d\n", cases[c].label, rc);
                 return 1;
@@ -160,16 +176,22 @@ int main(int argc, char **argv)
             rss[k] = kib / 1024.0;
         }
         qsort(wall, (size_t)repeats, sizeof(double), cmp);
+        qsort(cpu, (size_t)repeats, sizeof(double), cmp);
         qsort(rss, (size_t)repeats, sizeof(double), cmp);
         int libs = count_libraries(prog, cases[c].argv);
-        printf("| `%s` | %.1f | %.1f | %d |\n", cases[c].label, wall[repeats / 2] * 1e3, rss[repeats / 2], libs);
-        if (c == 2) run200_s = wall[repeats / 2];
+        printf("| `%s` | %.1f | %.1f | %.1f | %d |\n", cases[c].label, wall[repeats / 2] * 1e3, cpu[repeats / 2] * 1e3,
+               rss[repeats / 2], libs);
+        if (c == 2) {
+            run200_s = wall[repeats / 2];
+            run200_cpu_s = cpu[repeats / 2];
+        }
     }
-    double sim_s = sim_alone_s(SCENE_B, repeats);
-    if (sim_s > 0)
-        printf("\nsimulation alone (load + set up + run, in process): %.1f ms; the 200 s `run` process takes %.1f %% "
-               "more\n",
-               sim_s * 1e3, 100.0 * (run200_s / sim_s - 1.0));
+    double sim_s, sim_cpu_s;
+    if (sim_alone_s(SCENE_B, repeats, &sim_s, &sim_cpu_s) == 0)
+        printf("\nsimulation alone (load + set up + run, in process): %.1f ms wall, %.1f ms CPU; the 200 s `run` "
+               "process takes %+.1f %% wall, %+.1f %% CPU\n",
+               sim_s * 1e3, sim_cpu_s * 1e3, 100.0 * (run200_s / sim_s - 1.0),
+               100.0 * (run200_cpu_s / sim_cpu_s - 1.0));
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf %s", out);
     if (system(cmd)) return 1;
