@@ -1,11 +1,13 @@
 /* output_csv: see output_csv.h. Numbers are printed with %.9g (enough for
- * every quantity's physical resolution, and bit-stable across runs); NaN is
- * written as "nan" whatever its sign bit, so identical runs stay identical. */
+ * every quantity's physical resolution, and bit-stable across runs), through
+ * gs_format_g9, which gives the same text faster; NaN is written as "nan"
+ * whatever its sign bit, so identical runs stay identical. */
 #include "output_csv.h"
 
 #include <math.h>
 
 #include "../sim/constants.h"
+#include "format_g9.h"
 
 const char GS_CSV_HEADER[] = "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,sf_u_m_s,sf_v_m_s,sf_w_m_s,sf_r_deg_s,"
                              "sg_north_m,sg_east_m,sg_down_m,sg_heading_deg,sg_u_m_s,sg_v_m_s,sg_w_m_s,sg_r_deg_s,"
@@ -14,11 +16,10 @@ const char GS_CSV_HEADER[] = "t_s,sf_north_m,sf_east_m,sf_down_m,sf_heading_deg,
 
 static void put(FILE *f, double v, int last)
 {
-    if (isnan(v))
-        fputs("nan", f);
-    else
-        fprintf(f, "%.9g", v);
-    fputc(last ? '\n' : ',', f);
+    char buf[GS_G9_BUF + 1];
+    int n = isnan(v) ? snprintf(buf, sizeof buf, "nan") : gs_format_g9(buf, v);
+    buf[n] = last ? '\n' : ',';
+    fwrite(buf, 1, (size_t)n + 1, f);
 }
 
 static void put_body(FILE *f, const gs_body_state *b)

@@ -3,7 +3,7 @@
 # ($GLIDESIM) on short scenes.
 set(GS_APP_UNIT_SOURCES
     ${PROJECT_SOURCE_DIR}/app/cli_common.c ${PROJECT_SOURCE_DIR}/app/atomic_file.c
-    ${PROJECT_SOURCE_DIR}/app/output_csv.c ${PROJECT_SOURCE_DIR}/app/progress.c)
+    ${PROJECT_SOURCE_DIR}/app/output_csv.c ${PROJECT_SOURCE_DIR}/app/format_g9.c ${PROJECT_SOURCE_DIR}/app/progress.c)
 gs_add_test(test_cli_units SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_units.c ${GS_APP_UNIT_SOURCES}
             LIBS gs_scene gs_sim)
 foreach(t cli_run cli_errors run_folder)
@@ -17,3 +17,7 @@ if(TARGET glidesim_render AND TARGET glidesim_plot)
               ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
   add_dependencies(test_cli_modules glidesim)
 endif()
+# The %.9g formatter of timeseries.csv against snprintf.
+gs_add_test(test_format_g9 SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_format_g9.c ${PROJECT_SOURCE_DIR}/app/format_g9.c
+            LIBS m)
+target_include_directories(test_format_g9 PRIVATE ${PROJECT_SOURCE_DIR}/app)
