@@ -10,7 +10,10 @@ file(GLOB GS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 list(FILTER GS_APP_SOURCES EXCLUDE REGEX "/(main|module_render|module_plot)\\.c$")
 add_library(gs_app STATIC ${GS_APP_SOURCES})
 target_include_directories(gs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gs_app PUBLIC gs_scene gs_sim ${CMAKE_DL_LIBS})
+# umbilical.nc (output_netcdf.c, cable_load.c): netCDF-C, in the front end
+# because run writes the file
+pkg_check_modules(GS_NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
+target_link_libraries(gs_app PUBLIC gs_scene gs_sim PkgConfig::GS_NETCDF ${CMAKE_DL_LIBS})
 if(TARGET gs_imgcheck)
   target_link_libraries(gs_app PUBLIC gs_imgcheck)
 endif()

@@ -1,0 +1,25 @@
+/* output_netcdf: DIR/umbilical.nc, the cable record as NetCDF-4 (CF-1.10)
+ * for xarray, MATLAB and ncdump: the variables of umbilical_nc_vars.h, and
+ * global attributes with the seed, the glidesim version and the resolved
+ * scene. The same record and scene give the same bytes (docs/scenes.md
+ * says what was done for that). */
+#ifndef GS_OUTPUT_NETCDF_H
+#define GS_OUTPUT_NETCDF_H
+
+#include <stdint.h>
+
+#include "../sim/cable_record.h"
+#include "../sim/error.h"
+
+typedef struct gs_netcdf_meta {
+    uint64_t seed;
+    const char *scene_json; /* the resolved scene; NULL -> "" */
+    const char *scene_name; /* for the title; NULL -> "" */
+    const char *model;      /* the umbilical model's name, e.g. "spring"; NULL -> "" */
+} gs_netcdf_meta;
+
+/* Writes r to path (replacing it). 0, or -1 with err (GS_ERR_IO); a failed
+ * write removes what it made. */
+int gs_output_netcdf_write(const char *path, const gs_cable_record *r, const gs_netcdf_meta *meta, gs_error *err);
+
+#endif

@@ -1,0 +1,5 @@
+# Tests of the umbilical's files and commands (issue 9): umbilical.nc read
+# back with the netCDF library.
+pkg_check_modules(GS_NETCDF_T REQUIRED IMPORTED_TARGET netcdf)
+gs_add_test(test_output_netcdf SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_output_netcdf.c
+            ${PROJECT_SOURCE_DIR}/app/output_netcdf.c LIBS gs_sim PkgConfig::GS_NETCDF_T)
