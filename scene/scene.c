@@ -137,6 +137,11 @@ static const gs_key_spec SCENE_KEYS[] = {
     NUM("render.tension_max_n", render.tension_max_n, 0, 1e7, OPEN_LO),
     NUM("render.start_s", render.start_s, 0, 1e6, 0),
     NUM("render.end_s", render.end_s, 0, 1e6, OPEN_LO),
+
+    SECTION("fatigue"),
+    NUM("fatigue.tn_m", fatigue.tn_m, 0, 20, OPEN_LO),
+    NUM("fatigue.tn_k", fatigue.tn_k, 0, 1e300, OPEN_LO),
+    NUM("fatigue.break_load_n", fatigue.break_load_n, 0, 1e9, OPEN_LO),
 };
 #define N_SCENE_KEYS ((int)(sizeof SCENE_KEYS / sizeof SCENE_KEYS[0]))
 
@@ -228,6 +233,30 @@ static int check_render(const gs_scene *sc, const gs_ynode *root, gs_error *err)
     return 0;
 }
 
+/* A T-N curve is m and K together (K's unit depends on m), so a fatigue
+ * section gives both or neither; one with neither must at least give the
+ * break load. Unset values take the defaults of analysis/tn_fatigue.h. */
+static int check_fatigue(gs_scene *sc, const gs_ynode *root, gs_error *err)
+{
+    gs_fatigue_settings *f = &sc->fatigue;
+    const gs_ynode *sec = gs_ytree_find(root, "fatigue");
+    const gs_ynode *m = gs_ytree_find(root, "fatigue.tn_m"), *k = gs_ytree_find(root, "fatigue.tn_k");
+    if (sec && !m && !k && !gs_ytree_find(root, "fatigue.break_load_n"))
+        return gs_error_set(err, GS_ERR_INPUT, sec->origin, gs_ytree_key_line(root, "fatigue"), "fatigue",
+                            "a fatigue section needs its keys: tn_m and tn_k (the T-N curve N R^m = K), "
+                            "and/or break_load_n");
+    if ((m != NULL) != (k != NULL)) {
+        const gs_ynode *given = m ? m : k;
+        return gs_key_error(err, given, m ? "fatigue.tn_m" : "fatigue.tn_k",
+                            "give fatigue.tn_m and fatigue.tn_k together (K depends on m); %s is missing",
+                            m ? "fatigue.tn_k" : "fatigue.tn_m");
+    }
+    if (!m) f->tn_m = 4.09; /* API RP 2SK six/multi-strand wire rope */
+    if (!k) f->tn_k = NAN;  /* from the run's mean tension */
+    if (!(f->break_load_n > 0)) f->break_load_n = 21.2e3;
+    return 0;
+}
+
 /* Rules that involve more than one key. */
 static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
 {
@@ -282,6 +311,7 @@ static int check_rules(gs_scene *sc, const gs_ynode *root, gs_error *err)
         if (k < 1 - 1e-9 || fabs(k - (double)(long)(k + 0.5)) > 1e-6 * k)
             return error_at(root, "sim.output_period_s", path, err, "must be a whole multiple of sim.dt_s");
     }
+    if (check_fatigue(sc, root, err)) return -1;
     return check_render(sc, root, err);
 }
 

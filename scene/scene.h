@@ -31,11 +31,21 @@ typedef struct gs_render_settings {
     double start_s, end_s;       /* rendered time span; 0/0 -> the whole run */
 } gs_render_settings;
 
+/* The scene's fatigue: section: the T-N curve N R^m = K (R = tension range
+ * / break_load_n) for the umbilical's fatigue figures (analysis/tn_fatigue.h;
+ * docs/model.md section 14 gives the defaults and their sources). */
+typedef struct gs_fatigue_settings {
+    double tn_m;         /* resolved: 4.09 (API RP 2SK wire rope) unless given */
+    double tn_k;         /* NaN: from the run's mean tension (API RP 2SK) unless given */
+    double break_load_n; /* resolved: 21.2 kN unless given */
+} gs_fatigue_settings;
+
 typedef struct gs_scene {
     char path[512];  /* as given */
     char name[128];  /* file name without directory and .yaml */
     gs_sim_desc sim; /* defaults resolved */
     gs_render_settings render;
+    gs_fatigue_settings fatigue;
     char vehicle_file[512]; /* resolved path of the vehicle YAML */
     char rao_file[512];     /* "" -> built-in RAOs */
     char polar_file[512];   /* "" -> built-in NACA0012 polar */

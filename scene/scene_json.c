@@ -89,5 +89,6 @@ void gs_scene_write_json(const gs_scene *sc, FILE *f, int indent)
     write_control(&j, &d, &sc->sim.control);
 
     write_section(&j, &d, "render");
+    write_section(&j, &d, "fatigue");
     gs_json_object_end(&j);
 }
