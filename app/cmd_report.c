@@ -182,7 +182,7 @@ static int write_run(const char *dir, const gs_scene *sc, const gs_record *rec, 
     int rc = 0;
     if (gs_output_csv_write(csv.f, rec))
         rc = gs_error_set(err, GS_ERR_IO, csv.path, 0, NULL, "write error");
-    else if (gs_output_summary_write(sum.f, sc, m, rec->n))
+    else if (gs_output_summary_write(sum.f, sc, m, rec->n, NULL))
         rc = gs_error_set(err, GS_ERR_IO, sum.path, 0, NULL, "write error");
     else if (gs_atomic_commit(&csv, err))
         rc = -1;

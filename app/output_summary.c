@@ -71,7 +71,8 @@ static void write_heading(gs_json *j, const gs_metrics *m)
     gs_json_object_end(j);
 }
 
-int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, size_t n_samples)
+int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, size_t n_samples,
+                            const gs_umbilical_summary *u)
 {
     gs_json j;
     gs_json_init(&j, f, 0);
@@ -94,14 +95,9 @@ int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, si
     write_phases(&j, m);
     write_heading(&j, m);
     gs_json_key(&j, "umbilical");
-    gs_json_object_begin(&j);
-    gs_json_key(&j, "tension_mean_n");
-    gs_json_number(&j, m->tension_mean_n);
-    gs_json_key(&j, "tension_max_n");
-    gs_json_number(&j, m->tension_max_n);
-    gs_json_key(&j, "slack_fraction");
-    gs_json_number(&j, m->slack_fraction);
-    gs_json_object_end(&j);
+    gs_umbilical_legacy legacy = {m->tension_mean_n, m->tension_max_n, m->slack_fraction};
+    gs_output_umbilical_write_json(f, 2, &legacy, u);
+    gs_json_value_written(&j);
     gs_json_key(&j, "sg_speed_mean_m_s");
     gs_json_number(&j, m->sg_speed_mean_m_s);
     gs_json_key(&j, "sf_speed_mean_m_s");

@@ -9,7 +9,10 @@
 
 #include "../scene/scene.h"
 #include "../sim/metrics.h"
+#include "output_umbilical.h"
 
-int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, size_t n_samples);
+/* u: the cable inspection for the umbilical block, or NULL (legacy keys only). */
+int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, size_t n_samples,
+                            const gs_umbilical_summary *u);
 
 #endif

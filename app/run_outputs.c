@@ -34,7 +34,7 @@ int gs_run_outputs_write(const gs_run_dir *rd, const gs_scene *sc, const gs_reco
     if (open_output(rd, "timeseries.csv", &af, err)) return -1;
     if (commit_output(rd, "timeseries.csv", &af, gs_output_csv_write(af.f, rec) != 0, err)) return -1;
     if (open_output(rd, "summary.json", &af, err)) return -1;
-    return commit_output(rd, "summary.json", &af, gs_output_summary_write(af.f, sc, m, rec->n) != 0, err);
+    return commit_output(rd, "summary.json", &af, gs_output_summary_write(af.f, sc, m, rec->n, NULL) != 0, err);
 }
 
 int gs_run_outputs_write_partial(const gs_run_dir *rd, const gs_record *rec, int quiet)
