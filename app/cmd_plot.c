@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cable_load.h"
 #include "commands.h"
 #include "plot.h"
 
@@ -13,7 +14,9 @@ static void plot_usage(FILE *f)
                "                     [--label L]... [--body sg|sf|both] [--time T0:T1]\n"
                "                     [--size WxH] [--dpi N] [--title T]\n\n"
                "Draws one figure from run folders written by `glidesim run` (timeseries.csv,\n"
-               "summary.json). Several folders are overlaid with a legend.\n\n"
+               "summary.json; the umbilical-* figures, tension-exceedance and rainflow also\n"
+               "umbilical.nc). Several folders are overlaid with a legend (the kymograph\n"
+               "shows one run).\n\n"
                "  --figure NAME  one of:");
     for (int i = 0; i < GS_FIG_COUNT; i++) fprintf(f, " %s", gs_plot_figure_name((gs_plot_figure)i));
     fprintf(f, "\n  -o FILE        output; the extension picks PNG, SVG or PDF\n"
@@ -160,8 +163,15 @@ int gs_cmd_plot(int argc, char **argv)
     if (!runs) return 1;
     gs_error err = {0};
     int loaded = 0;
+    /* the umbilical figures draw from umbilical.nc as well */
+    int cable = gs_plot_figure_needs_cable((gs_plot_figure)a.figure);
+    gs_cable_record cables[GS_PLOT_RUNS_MAX];
+    memset(cables, 0, sizeof cables);
     for (; loaded < a.n_dirs && rc == 0; loaded++) {
-        if (gs_run_data_load(&runs[loaded], a.dirs[loaded], &err)) rc = report(&err);
+        if (gs_run_data_load(&runs[loaded], a.dirs[loaded], &err) ||
+            (cable && gs_cable_load_run(a.dirs[loaded], &cables[loaded], &err)))
+            rc = report(&err);
+        if (cable) runs[loaded].cable = &cables[loaded];
         ptrs[loaded] = &runs[loaded];
     }
     if (rc == 0) {
@@ -178,7 +188,10 @@ int gs_cmd_plot(int argc, char **argv)
         };
         if (gs_plot_write(a.out, &a.file, &d, &err)) rc = report(&err);
     }
-    for (int i = 0; i < loaded; i++) gs_run_data_free(&runs[i]);
+    for (int i = 0; i < loaded; i++) {
+        gs_run_data_free(&runs[i]);
+        gs_cable_record_free(&cables[i]);
+    }
     free(runs);
     gs_plot_shutdown();
     return rc;

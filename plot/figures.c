@@ -10,11 +10,27 @@
 #include <string.h>
 
 #include "chart.h"
+#include "figures_umbilical.h"
 #include "plot.h"
 
 static const char *const FIGURE_NAMES[GS_FIG_COUNT] = {
-    "trajectory", "vertical", "heading", "yaw-rate", "surge-speed", "sway-speed", "rudder", "tension", "heading-error",
+    "trajectory",
+    "vertical",
+    "heading",
+    "yaw-rate",
+    "surge-speed",
+    "sway-speed",
+    "rudder",
+    "tension",
+    "heading-error",
+    "umbilical-range",
+    "umbilical-kymograph",
+    "umbilical-shape",
+    "tension-exceedance",
+    "rainflow",
 };
+
+int gs_plot_figure_needs_cable(gs_plot_figure f) { return f >= GS_FIG_UMBILICAL_RANGE && f <= GS_FIG_RAINFLOW; }
 
 const char *gs_plot_figure_name(gs_plot_figure f) { return (f >= 0 && f < GS_FIG_COUNT) ? FIGURE_NAMES[f] : "?"; }
 
@@ -483,6 +499,7 @@ int gs_plot_draw(cairo_t *cr, double width, double height, const gs_plot_desc *i
         windowed.runs = view_ptrs;
     }
     const gs_plot_desc *desc = &windowed;
+    if (gs_plot_figure_needs_cable(desc->figure)) return gs_plot_draw_umbilical(cr, width, height, desc, err);
     fig_build *b = calloc(1, sizeof *b);
     if (!b) return oom(err);
     b->d = desc;

@@ -21,10 +21,18 @@ typedef enum gs_plot_figure {
     GS_FIG_RUDDER,
     GS_FIG_TENSION,
     GS_FIG_HEADING_ERROR,
+    /* the umbilical (figures_umbilical.c): need run->cable */
+    GS_FIG_UMBILICAL_RANGE,     /* min / mean / max segment tension against arc length */
+    GS_FIG_UMBILICAL_KYMOGRAPH, /* arc length x time coloured by tension, slack and snaps marked */
+    GS_FIG_UMBILICAL_SHAPE,     /* the cable in the vertical plane of its mean direction */
+    GS_FIG_TENSION_EXCEEDANCE,  /* P(peak > T) of the top tension with the fitted Weibull */
+    GS_FIG_RAINFLOW,            /* rainflow range histogram of the top tension */
     GS_FIG_COUNT
 } gs_plot_figure;
 
 const char *gs_plot_figure_name(gs_plot_figure f);
+/* 1 for the figures drawn from the cable record (umbilical.nc). */
+int gs_plot_figure_needs_cable(gs_plot_figure f);
 /* -1 when name is not a figure. */
 int gs_plot_figure_from_name(const char *name);
 

@@ -51,6 +51,9 @@ typedef struct gs_run_data {
     int has_heading_target;        /* some finite heading_target_deg */
     gs_json summary;               /* summary.json as parsed */
     double sf_mae_deg, sg_mae_deg; /* from summary.json "heading", NaN if absent */
+    /* the along-cable record (umbilical.nc), set by the caller for the
+     * umbilical figures; NULL otherwise. Not owned. */
+    const struct gs_cable_record *cable;
 } gs_run_data;
 
 /* Reads dir/timeseries.csv and dir/summary.json. On error returns -1 with

@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <cmocka.h>
 
+#include "../app/cable_load.h"
 #include "../app/output_netcdf.h"
 #include "../app/umbilical_nc_vars.h"
 
@@ -205,12 +206,46 @@ static void test_unwritable(void **state)
     gs_cable_record_free(&r);
 }
 
+/* The reader the figures use gives back the record that was written. */
+static void test_load_back(void **state)
+{
+    (void)state;
+    gs_cable_record r, q;
+    make_record(&r);
+    char path[1200];
+    assert_int_equal(gs_output_netcdf_write(tmp_path("load", path, sizeof path), &r, &META, NULL), 0);
+    gs_error err = {0};
+    assert_int_equal(gs_cable_load_netcdf(path, &q, &err), 0);
+    assert_int_equal(q.n_nodes, NN);
+    assert_true(q.length_m == 7.0);
+    assert_int_equal(q.n_frames, 30);
+    assert_int_equal(q.n_steps, 300);
+    assert_memory_equal(q.node_ned_m, r.node_ned_m, 30 * NN * 3 * sizeof(double));
+    assert_memory_equal(q.segment_tension_n, r.segment_tension_n, 30 * (NN - 1) * sizeof(double));
+    assert_memory_equal(q.segment_strain, r.segment_strain, 30 * (NN - 1) * sizeof(double));
+    assert_memory_equal(q.frame_t_s, r.frame_t_s, 30 * sizeof(double));
+    assert_memory_equal(q.tension_min_n, r.tension_min_n, 300 * sizeof(double));
+    assert_memory_equal(q.tension_bottom_n, r.tension_bottom_n, 300 * sizeof(double));
+    gs_cable_record_free(&q);
+    unlink(path);
+    /* not a NetCDF file: an input error naming it */
+    FILE *f = fopen(path, "w");
+    fputs("t_s,x\n", f);
+    fclose(f);
+    assert_int_equal(gs_cable_load_netcdf(path, &q, &err), -1);
+    assert_int_equal(err.kind, GS_ERR_INPUT);
+    assert_non_null(strstr(err.file, "test_output_netcdf_load.nc"));
+    unlink(path);
+    gs_cable_record_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_byte_identical),
         cmocka_unit_test(test_unwritable),
+        cmocka_unit_test(test_load_back),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
