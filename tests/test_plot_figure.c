@@ -379,7 +379,8 @@ static void test_same_input_same_svg(void **state)
     fx *f = *state;
     const gs_run_data *runs[2] = {&f->a, &f->b};
     for (int fig = 0; fig < GS_FIG_COUNT; fig++) {
-        if (fig == GS_FIG_HEADING_ERROR) continue;
+        /* the cable figures have their own test (test_umbilical_figures) */
+        if (fig == GS_FIG_HEADING_ERROR || gs_plot_figure_needs_cable((gs_plot_figure)fig)) continue;
         gs_plot_desc d = {.figure = (gs_plot_figure)fig, .runs = runs, .n_runs = 2, .title = "Run <A> & B"};
         size_t n1, n2;
         char *s1 = write_and_read(f, "same1.svg", NULL, &d, &n1);
@@ -499,6 +500,7 @@ static void test_every_figure(void **state)
         "d (deg)",
     };
     for (int fig = 0; fig < GS_FIG_COUNT; fig++) {
+        if (gs_plot_figure_needs_cable((gs_plot_figure)fig)) continue; /* test_umbilical_figures */
         const gs_run_data *runs[1] = {fig == GS_FIG_HEADING_ERROR ? &f->h : &f->a};
         gs_plot_info in;
         gs_plot_desc d = {.figure = (gs_plot_figure)fig, .runs = runs, .n_runs = 1, .info = &in};
