@@ -11,13 +11,14 @@ typedef struct gs_command {
 } gs_command;
 
 int gs_cmd_run(int argc, char **argv);
-int gs_cmd_render(int argc, char **argv);   /* app/cmd_render.c */
-int gs_cmd_plot(int argc, char **argv);     /* app/cmd_plot.c */
-int gs_cmd_report(int argc, char **argv);   /* app/cmd_report.c */
-int gs_cmd_hash(int argc, char **argv);     /* app/cmd_hash.c */
-int gs_cmd_compare(int argc, char **argv);  /* app/cmd_compare.c */
-int gs_cmd_golden(int argc, char **argv);   /* app/cmd_golden.c */
-int gs_cmd_validate(int argc, char **argv); /* app/cmd_validate.c */
-int gs_cmd_keys(int argc, char **argv);     /* app/cmd_keys.c */
+int gs_cmd_render(int argc, char **argv);    /* app/cmd_render.c */
+int gs_cmd_plot(int argc, char **argv);      /* app/cmd_plot.c */
+int gs_cmd_report(int argc, char **argv);    /* app/cmd_report.c */
+int gs_cmd_hash(int argc, char **argv);      /* app/cmd_hash.c */
+int gs_cmd_compare(int argc, char **argv);   /* app/cmd_compare.c */
+int gs_cmd_golden(int argc, char **argv);    /* app/cmd_golden.c */
+int gs_cmd_validate(int argc, char **argv);  /* app/cmd_validate.c */
+int gs_cmd_keys(int argc, char **argv);      /* app/cmd_keys.c */
+int gs_cmd_umbilical(int argc, char **argv); /* app/cmd_umbilical.c */
 
 #endif

@@ -15,6 +15,7 @@ static const gs_command COMMANDS[] = {
     {"hash", "exact (decoded pixels) and perceptual hashes of PNG images", gs_cmd_hash},
     {"compare", "compare two PNG frames pixel by pixel; write a diff image", gs_cmd_compare},
     {"validate", "run the paper's scenes over seeds and print the comparison with the paper", gs_cmd_validate},
+    {"umbilical", "the umbilical's slack, snap, extreme and fatigue summary of runs, side by side", gs_cmd_umbilical},
     {"keys", "list every scene key with its enforced range; check docs/scenes.md against it", gs_cmd_keys},
     {"golden", "check rendered frames against tests/golden baselines (--update remakes them)", NULL},
 };

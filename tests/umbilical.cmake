@@ -11,3 +11,7 @@ gs_add_test(test_output_umbilical SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_outpu
             ${PROJECT_SOURCE_DIR}/app/output_umbilical.c LIBS gs_analysis gs_plot gs_scene gs_sim)
 # the five cable figures
 gs_add_test(test_umbilical_figures SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_umbilical_figures.c LIBS gs_plot)
+# `glidesim umbilical` as a subprocess
+gs_add_test(test_cli_umbilical SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_umbilical.c
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
+add_dependencies(test_cli_umbilical glidesim)
