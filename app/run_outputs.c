@@ -7,6 +7,7 @@
 #include "output_csv.h"
 #include "output_summary.h"
 #include "run_outputs.h"
+#include "run_umbilical.h"
 
 /* Opens name in the staging folder; errors name the final path, the one
  * the user knows. */
@@ -33,8 +34,15 @@ int gs_run_outputs_write(const gs_run_dir *rd, const gs_scene *sc, const gs_reco
     gs_atomic_file af;
     if (open_output(rd, "timeseries.csv", &af, err)) return -1;
     if (commit_output(rd, "timeseries.csv", &af, gs_output_csv_write(af.f, rec) != 0, err)) return -1;
-    if (open_output(rd, "summary.json", &af, err)) return -1;
-    return commit_output(rd, "summary.json", &af, gs_output_summary_write(af.f, sc, m, rec->n, NULL) != 0, err);
+    /* umbilical.nc and the cable inspection for summary.json */
+    gs_umbilical_summary u;
+    if (gs_run_umbilical_write(rd, sc, &rec->cable, &u, err)) return -1;
+    int rc = open_output(rd, "summary.json", &af, err);
+    if (rc == 0)
+        rc = commit_output(rd, "summary.json", &af,
+                           gs_output_summary_write(af.f, sc, m, rec->n, u.n_nodes ? &u : NULL) != 0, err);
+    gs_umbilical_summary_free(&u);
+    return rc;
 }
 
 int gs_run_outputs_write_partial(const gs_run_dir *rd, const gs_record *rec, int quiet)

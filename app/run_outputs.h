@@ -1,5 +1,5 @@
-/* run_outputs: the two files a finished run leaves in its folder,
- * timeseries.csv and summary.json, written by `glidesim run` and
+/* run_outputs: the files a finished run leaves in its folder,
+ * timeseries.csv, summary.json and (with a cable record) umbilical.nc, written by `glidesim run` and
  * `glidesim render` alike (so the two commands give the same bytes), into
  * the run folder's staging area (run_dir.h): they appear, with everything
  * else of the run, when the folder is committed. */

@@ -52,7 +52,7 @@ static void test_run_short_scene(void **state)
     cli_expect_status(&r, 0);
     assert_string_equal(r.err, ""); /* --quiet */
     cli_result_free(&r);
-    assert_int_equal(cli_dir_count(dir), 2); /* no temporary files left behind */
+    assert_int_equal(cli_dir_count(dir), 3); /* CSV, summary, umbilical.nc: no temporary files left behind */
 
     char *csv = read_in(dir, "timeseries.csv", NULL);
     size_t hlen = strlen(CLI_CSV_HEADER);
@@ -158,7 +158,7 @@ static void test_replaces_old_outputs(void **state)
     char *csv = read_in(dir, "timeseries.csv", NULL);
     assert_true(!strncmp(csv, "t_s,", 4));
     free(csv);
-    assert_int_equal(cli_dir_count(dir), 2);
+    assert_int_equal(cli_dir_count(dir), 3);
 }
 
 int main(void)

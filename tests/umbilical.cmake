@@ -13,5 +13,6 @@ gs_add_test(test_output_umbilical SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_outpu
 gs_add_test(test_umbilical_figures SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_umbilical_figures.c LIBS gs_plot)
 # `glidesim umbilical` as a subprocess
 gs_add_test(test_cli_umbilical SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_umbilical.c
-            ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c ${PROJECT_SOURCE_DIR}/app/cable_load.c
+            ${PROJECT_SOURCE_DIR}/app/umbilical_nc_vars.c LIBS gs_analysis gs_plot PkgConfig::GS_NETCDF)
 add_dependencies(test_cli_umbilical glidesim)

@@ -1,0 +1,49 @@
+/* run_umbilical: see run_umbilical.h. */
+#define _POSIX_C_SOURCE 200809L
+#include "run_umbilical.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "output_netcdf.h"
+
+gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc)
+{
+    gs_umbilical_settings s;
+    memset(&s, 0, sizeof s);
+    s.tn.m = sc->fatigue.tn_m;
+    s.tn.k = sc->fatigue.tn_k; /* NaN: from the run */
+    s.tn.break_load_n = sc->fatigue.break_load_n;
+    return s;
+}
+
+int gs_run_umbilical_write(const gs_run_dir *rd, const gs_scene *sc, const gs_cable_record *cable,
+                           gs_umbilical_summary *u, gs_error *err)
+{
+    memset(u, 0, sizeof *u);
+    if (cable->n_nodes < 2) return 0;
+    gs_umbilical_settings s = gs_run_umbilical_settings(sc);
+    if (gs_umbilical_summarise(cable, &s, u))
+        return gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "out of memory analysing the umbilical");
+    /* the resolved scene, as summary.json has it */
+    char *json = NULL;
+    size_t len = 0;
+    FILE *mf = open_memstream(&json, &len);
+    if (!mf) {
+        gs_umbilical_summary_free(u);
+        return gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "out of memory");
+    }
+    gs_scene_write_json(sc, mf, 0);
+    fclose(mf);
+    gs_netcdf_meta meta = {sc->sim.seed, json, sc->name,
+                           sc->sim.vehicle.umbilical.model == GS_UMBILICAL_SPRING ? "spring" : "lumped"};
+    char path[1400];
+    int rc = gs_output_netcdf_write(gs_run_dir_path(rd, "umbilical.nc", path, sizeof path), cable, &meta, err);
+    free(json);
+    if (rc) {
+        gs_run_dir_final_path(rd, "umbilical.nc", err->file, sizeof err->file);
+        gs_umbilical_summary_free(u);
+    }
+    return rc;
+}
