@@ -2,7 +2,7 @@
 # only the simulation, scenes and PNG checks built in, and two modules it
 # loads at the point of use (module.h, docs/install.md):
 #   glidesim-render.so  render, golden   (OpenGL/LLVM, FFmpeg, cairo, pango)
-#   glidesim-plot.so    plot, report     (cairo, pango)
+#   glidesim-plot.so    plot, report, umbilical (cairo, pango)
 # All other app/*.c go into the archive gs_app; each program takes from it
 # only the objects its entry points reach, so the front end never links
 # the renderer or the plot library.

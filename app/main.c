@@ -15,7 +15,7 @@ static const gs_command COMMANDS[] = {
     {"hash", "exact (decoded pixels) and perceptual hashes of PNG images", gs_cmd_hash},
     {"compare", "compare two PNG frames pixel by pixel; write a diff image", gs_cmd_compare},
     {"validate", "run the paper's scenes over seeds and print the comparison with the paper", gs_cmd_validate},
-    {"umbilical", "the umbilical's slack, snap, extreme and fatigue summary of runs, side by side", gs_cmd_umbilical},
+    {"umbilical", "the umbilical's slack, snap, extreme and fatigue summary of runs, side by side", NULL},
     {"keys", "list every scene key with its enforced range; check docs/scenes.md against it", gs_cmd_keys},
     {"golden", "check rendered frames against tests/golden baselines (--update remakes them)", NULL},
 };
@@ -24,7 +24,7 @@ static const int N_COMMANDS = (int)(sizeof COMMANDS / sizeof COMMANDS[0]);
 /* The commands with no main above, and the module each is loaded from. */
 static const struct {
     const char *command, *module;
-} LATE[] = {{"render", "render"}, {"golden", "render"}, {"plot", "plot"}, {"report", "plot"}};
+} LATE[] = {{"render", "render"}, {"golden", "render"}, {"plot", "plot"}, {"report", "plot"}, {"umbilical", "plot"}};
 
 static int run_late(const char *name, int argc, char **argv)
 {

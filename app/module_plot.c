@@ -1,4 +1,4 @@
-/* module_plot: the entry table of glidesim-plot.so (plot, report); see
+/* module_plot: the entry table of glidesim-plot.so (plot, report, umbilical); see
  * module.h. */
 #include <stddef.h>
 
@@ -7,6 +7,7 @@
 static const gs_command COMMANDS[] = {
     {"plot", NULL, gs_cmd_plot},
     {"report", NULL, gs_cmd_report},
+    {"umbilical", NULL, gs_cmd_umbilical},
 };
 
 __attribute__((visibility("default"))) const gs_module glidesim_module = {GS_MODULE_ABI, GLIDESIM_VERSION, COMMANDS,
