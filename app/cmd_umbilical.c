@@ -111,7 +111,6 @@ static double slack_start(const run_block *r)
     return (best + 0.5) * len / c->n;
 }
 
-
 static void cell(const char *fmt, double v, char *buf, size_t size)
 {
     if (!isfinite(v))
@@ -125,9 +124,14 @@ static void print_table(run_block *runs, int n)
     enum { W = 16 };
     printf("%-34s", "");
     for (int i = 0; i < n; i++) {
-        const char *d = runs[i].dir;
-        size_t l = strlen(d);
-        printf(" %*s", W, l > W ? d + l - W : d);
+        /* the folder's own name, as the figures label runs */
+        char name[256];
+        snprintf(name, sizeof name, "%s", runs[i].dir);
+        size_t l = strlen(name);
+        while (l > 1 && name[l - 1] == '/') name[--l] = '\0';
+        const char *base = strrchr(name, '/') ? strrchr(name, '/') + 1 : name;
+        l = strlen(base);
+        printf(" %*s", W, l > W ? base + l - W : base);
     }
     printf("\n");
     static const struct {

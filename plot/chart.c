@@ -259,11 +259,17 @@ static void fit_free(chart_ctx *c, double x0, double x1, double y0, double y1)
 {
     double px0 = x0, px1 = x1, py0 = y0, py1 = y1;
     if (!c->ch->x_tight) pad_range(&px0, &px1);
-    pad_range(&py0, &py1);
+    if (!c->ch->y_tight) pad_range(&py0, &py1);
     gs_ticks_make(px0, px1, clampi((int)(c->aw / (5.0 * c->font_pt)), 3, 10), &c->xt);
     gs_ticks_make(py0, py1, clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10), &c->yt);
     c->ymin = c->yt.first;
     c->ymax = c->yt.last;
+    if (c->ch->y_tight && y1 > y0) {
+        c->ymin = y0;
+        c->ymax = y1;
+        gs_ticks_inside(y0, y1, gs_ticks_nice_step((y1 - y0) / clampi((int)(c->ah / (2.6 * c->font_pt)), 3, 10)),
+                        &c->yt);
+    }
     if (c->ch->x_tight && x1 > x0) {
         double pad = c->ch->x_pad_frac * (x1 - x0);
         c->xmin = x0 - pad;

@@ -55,6 +55,7 @@ typedef struct gs_chart {
     int y_down;                    /* ymin at the top (depth) */
     int x_tight;                   /* x limits at the data (time axes) rather than the ticks */
     double x_pad_frac;             /* with x_tight: margin each side, as a fraction of the span */
+    int y_tight;                   /* y limits exactly at the data (an image's extent) */
     double font_pt, line_pt;
     int n_series, n_legend, n_notes;
     int overflow; /* set when an add did not fit: the caller reports it */

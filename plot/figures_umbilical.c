@@ -90,14 +90,28 @@ static int build_range(ubuild *b, gs_error *err)
         gs_chart_add_series(ch, s, mx, (size_t)ns, (size_t)ns, line(c, b->lw, GS_DASH_SOLID, mk, mpt), 1);
         gs_chart_add_series(ch, s, me, (size_t)ns, (size_t)ns, line(c, b->lw, GS_DASH_DASHED, mk, mpt), 1);
         gs_chart_add_series(ch, s, mn, (size_t)ns, (size_t)ns, line(c, b->lw, GS_DASH_DOTTED, mk, mpt), 1);
+        /* the frames are 10 Hz and cut snap peaks: the ends' maxima at every step */
+        double *ex = ualloc(b, 2), *ey = ualloc(b, 2);
+        if (!ex || !ey) return oom(err);
+        ex[0] = 0, ex[1] = r->length_m;
+        ey[0] = ey[1] = 0;
+        for (size_t k = 0; k < r->n_steps; k++) {
+            ey[0] = fmax(ey[0], r->tension_top_n[k]);
+            ey[1] = fmax(ey[1], r->tension_bottom_n[k]);
+        }
+        gs_chart_add_series(ch, ex, ey, 2, 2, line(c, 0, GS_DASH_SOLID, GS_MARK_SQUARE, 0.6 * b->font), 1);
         if (multi) {
             char lab[160];
             label(b, i, lab, sizeof lab);
             gs_chart_add_legend(ch, lab, line(c, b->lw, GS_DASH_SOLID, GS_MARK_NONE, 0));
         }
     }
+    ch->x_tight = 1;
+    ch->x_pad_frac = 0.04;
     gs_rgb key = multi ? (gs_rgb){0.35, 0.35, 0.35} : gs_chart_palette(0);
-    gs_chart_add_legend(ch, "Maximum", line(key, b->lw, GS_DASH_SOLID, GS_MARK_NONE, 0));
+    gs_chart_add_legend(ch, "Maximum over the frames", line(key, b->lw, GS_DASH_SOLID, GS_MARK_NONE, 0));
+    gs_chart_add_legend(ch, "Maximum at the ends, every step",
+                        line(key, 0, GS_DASH_SOLID, GS_MARK_SQUARE, 0.6 * b->font));
     gs_chart_add_legend(ch, "Mean", line(key, b->lw, GS_DASH_DASHED, GS_MARK_NONE, 0));
     gs_chart_add_legend(ch, "Minimum", line(key, b->lw, GS_DASH_DOTTED, GS_MARK_NONE, 0));
     /* the axis from 0, so slack (min 0) reads as the floor it is */
@@ -123,6 +137,8 @@ static int build_exceedance(ubuild *b, gs_error *err)
     snprintf(ch->xlabel, sizeof ch->xlabel, "Top tension peak <i>T</i> (N)");
     snprintf(ch->ylabel, sizeof ch->ylabel,
              "log<span size='smaller' rise='-2048'>10</span> <i>P</i>(peak &gt; <i>T</i>)");
+    ch->x_tight = 1;
+    ch->x_pad_frac = 0.03;
     int multi = b->d->n_runs > 1;
     for (int i = 0; i < b->d->n_runs; i++) {
         const gs_cable_record *r = b->d->runs[i]->cable;
@@ -183,6 +199,8 @@ static int build_rainflow(ubuild *b, gs_error *err)
     gs_chart *ch = &b->ch;
     snprintf(ch->xlabel, sizeof ch->xlabel, "Top tension range Δ<i>T</i> (N)");
     snprintf(ch->ylabel, sizeof ch->ylabel, "Cycles per hour");
+    ch->x_tight = 1;
+    ch->x_pad_frac = 0.02;
     int multi = b->d->n_runs > 1;
     double rmax = 0;
     gs_rainflow_cycle *cy[GS_PLOT_RUNS_MAX] = {0};
@@ -384,6 +402,7 @@ static int draw_kymograph(cairo_t *cr, double width, double height, const gs_plo
     char *title = d->title ? g_markup_escape_text(d->title, -1) : NULL;
     ch->title = title;
     ch->x_tight = 1;
+    ch->y_tight = 1; /* the image fills the plot area: float at the top edge, glider at the bottom */
     ch->y_down = 1;
     snprintf(ch->xlabel, sizeof ch->xlabel, "<i>t</i> (s)");
     snprintf(ch->ylabel, sizeof ch->ylabel, "Arc length from the float <i>s</i> (m)");
@@ -391,7 +410,7 @@ static int draw_kymograph(cairo_t *cr, double width, double height, const gs_plo
     gs_chart_add_series(ch, ex, ey, 0, 2, line((gs_rgb){0, 0, 0}, 0, 0, GS_MARK_NONE, 0), 0);
     gs_plot_info info;
     memset(&info, 0, sizeof info);
-    double bar_w = 7.5 * font; /* the colour bar and its labels */
+    double bar_w = 9.0 * font; /* the colour bar and its labels */
     int rc = gs_chart_draw(ch, cr, width - bar_w, height, &info);
     free(ch);
     g_free(title);
