@@ -57,7 +57,6 @@ static void on_frame(void *user, long done, long total)
     gs_progress_update((gs_progress *)user, (double)done);
 }
 
-
 static int apply_options(gs_scene *sc, gs_error *err)
 {
     gs_render_settings *rs = &sc->render;

@@ -17,6 +17,7 @@
 #include "../sim/metrics.h"
 #include "../sim/sim.h"
 #include "atomic_file.h"
+#include "cable_load.h"
 #include "run_dir.h"
 #include "cli_common.h"
 #include "data_dir.h"
@@ -25,6 +26,7 @@
 #include "output_summary.h"
 #include "plot.h"
 #include "progress.h"
+#include "run_umbilical.h"
 #include "validation.h"
 
 enum { SC_LONG = 0, SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D, SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D, SC_COUNT };
@@ -140,6 +142,53 @@ static const report_fig FIGS[] = {
      0},
     {"tension_turning", GS_FIG_TENSION, TURN4, GS_PLOT_BODY_BOTH, 0, "Umbilical tension during the turning runs.",
      "Snap loads grow with wave height.", 0},
+    /* the umbilical section (paper_fig -1): the cable record of the turning runs */
+    {"umbilical_range",
+     GS_FIG_UMBILICAL_RANGE,
+     {SC_TURN_A, SC_TURN_B},
+     2,
+     GS_PLOT_BODY_BOTH,
+     -1,
+     "Umbilical range graph, turning A and B: minimum, mean and maximum tension along the cable.",
+     "The spring has one segment (a point at L/2); the squares are the ends' maxima at every step, "
+     "which the 10 Hz frames cut.",
+     0},
+    {"umbilical_kymograph_B",
+     GS_FIG_UMBILICAL_KYMOGRAPH,
+     {SC_TURN_B},
+     1,
+     GS_PLOT_BODY_BOTH,
+     -1,
+     "Umbilical kymograph, turning B: tension along the cable against time; slack grey, snaps marked.",
+     "At Hs 1.25 m the spring is slack about 40 % of the time and snaps back on most waves.",
+     0},
+    {"umbilical_shape_B",
+     GS_FIG_UMBILICAL_SHAPE,
+     {SC_TURN_B},
+     1,
+     GS_PLOT_BODY_BOTH,
+     -1,
+     "Umbilical shape in its vertical plane at five instants, turning B.",
+     "The spring is a straight line between the body centres; a slack spring is shorter than 7 m.",
+     0},
+    {"tension_exceedance",
+     GS_FIG_TENSION_EXCEEDANCE,
+     {SC_TURN_A, SC_TURN_B},
+     2,
+     GS_PLOT_BODY_BOTH,
+     -1,
+     "Exceedance of the top tension's peaks with the fitted Weibull to the 3-h most probable maximum.",
+     "A Weibull shape below 2 (Rayleigh) is the heavy tail of snapping; the 3-h value extrapolates it.",
+     0},
+    {"rainflow",
+     GS_FIG_RAINFLOW,
+     {SC_TURN_A, SC_TURN_B},
+     2,
+     GS_PLOT_BODY_BOTH,
+     -1,
+     "Rainflow (ASTM E1049) histogram of the top tension's ranges, cycles per hour.",
+     "The few large snap ranges carry the fatigue damage (T-N slope m = 4.09).",
+     0},
 };
 #define N_FIGS ((int)(sizeof FIGS / sizeof FIGS[0]))
 
@@ -152,6 +201,7 @@ typedef struct report {
     int seeds;
     int quiet;
     gs_run_data runs[SC_COUNT];
+    gs_cable_record cables[SC_COUNT]; /* umbilical.nc of each run */
     int loaded[SC_COUNT];
     gs_validation val;
 } report;
@@ -179,10 +229,15 @@ static int write_run(const char *dir, const gs_scene *sc, const gs_record *rec, 
         gs_atomic_abort(&csv);
         return -1;
     }
-    int rc = 0;
-    if (gs_output_csv_write(csv.f, rec))
+    /* umbilical.nc and the cable inspection, as run writes them */
+    gs_umbilical_summary u;
+    snprintf(path, sizeof path, "%s/umbilical.nc", dir);
+    int rc = gs_run_umbilical_write(path, sc, &rec->cable, &u, err);
+    if (rc)
+        ;
+    else if (gs_output_csv_write(csv.f, rec))
         rc = gs_error_set(err, GS_ERR_IO, csv.path, 0, NULL, "write error");
-    else if (gs_output_summary_write(sum.f, sc, m, rec->n, NULL))
+    else if (gs_output_summary_write(sum.f, sc, m, rec->n, u.n_nodes ? &u : NULL))
         rc = gs_error_set(err, GS_ERR_IO, sum.path, 0, NULL, "write error");
     else if (gs_atomic_commit(&csv, err))
         rc = -1;
@@ -194,6 +249,7 @@ static int write_run(const char *dir, const gs_scene *sc, const gs_record *rec, 
         gs_atomic_abort(&csv);
         gs_atomic_abort(&sum);
     }
+    gs_umbilical_summary_free(&u);
     return rc;
 }
 
@@ -229,6 +285,7 @@ static int run_scene(report *r, int k, gs_error *err)
      * user's `glidesim plot` would */
     if (rc == 0) rc = gs_run_data_load(&r->runs[k], dir, err);
     if (rc == 0) r->loaded[k] = 1;
+    if (rc == 0 && r->runs[k].n && gs_cable_load_run(dir, &r->cables[k], NULL) == 0) r->runs[k].cable = &r->cables[k];
     return rc;
 }
 
@@ -426,6 +483,40 @@ static void html_runs(FILE *f, const report *r)
     fprintf(f, "</table>\n");
 }
 
+/* The cable inspection of the turning runs (summary.json's umbilical
+ * block), beside the umbilical figures. */
+static void html_umbilical(FILE *f, const report *r)
+{
+    fprintf(f, "<p class=\"note\">The paper's spring umbilical (two nodes: the body centres), seed 1, "
+               "200 s. Slack: some segment without tension; snap: the re-tensioning after slack, counted when it "
+               "peaks above twice the mean top tension; 3-h MPM: Weibull fit of the top tension's peaks; fatigue: "
+               "API RP 2SK wire-rope T&ndash;N curve, break load 21.2 kN (docs/model.md &sect;14). "
+               "<code>glidesim umbilical runs/turning_A runs/turning_B</code> prints the same. The lumped-mass "
+               "cable is not in this report yet.</p>\n");
+    fprintf(f, "<table>\n<tr><th class=\"l\">scene</th><th>model</th><th>slack (%% of steps)</th>"
+               "<th>slack events</th><th>longest (s)</th><th>snaps</th><th>largest snap (N)</th>"
+               "<th>top mean (N)</th><th>top max (N)</th><th>3-h MPM (N)</th><th>Weibull shape</th>"
+               "<th>damage per hour</th><th>years to failure</th></tr>\n");
+    static const int K[2] = {SC_TURN_A, SC_TURN_B};
+    for (int i = 0; i < 2; i++) {
+        const gs_json *u = gs_json_get(&r->runs[K[i]].summary, "umbilical");
+        if (!u || !gs_json_get(u, "snap_count")) continue;
+        double nodes = gs_json_get_number(u, "nodes", NAN);
+        fprintf(f,
+                "<tr><td class=\"l\">%s</td><td>%s</td><td>%.1f</td><td>%.0f</td><td>%.2f</td><td>%.0f</td>"
+                "<td>%.0f</td><td>%.1f</td><td>%.0f</td><td>%.0f</td><td>%.2f</td><td>%.2e</td><td>%.3g</td></tr>\n",
+                SCENES[K[i]], nodes == 2 ? "spring" : "lumped",
+                100 * gs_json_get_number(u, "slack_fraction_steps", NAN),
+                gs_json_get_number(u, "slack_event_count", NAN), gs_json_get_number(u, "slack_longest_s", NAN),
+                gs_json_get_number(u, "snap_count", NAN), gs_json_get_number(u, "snap_peak_max_n", NAN),
+                gs_json_get_number(u, "tension_top_mean_n", NAN), gs_json_get_number(u, "tension_top_max_n", NAN),
+                gs_json_get_number(u, "mpm_3h_n", NAN), gs_json_get_number(u, "peak_weibull_shape", NAN),
+                gs_json_get_number(u, "fatigue_damage_per_hour", NAN),
+                gs_json_get_number(u, "fatigue_years_to_failure", INFINITY));
+    }
+    fprintf(f, "</table>\n");
+}
+
 static int write_page(const report *r, gs_error *err)
 {
     char path[1500];
@@ -443,6 +534,8 @@ static int write_page(const report *r, gs_error *err)
     html_table6(f, &r->val);
     html_table7(f, &r->val);
     html_figures(f, 0, 0, "More figures");
+    html_figures(f, -1, -1, "The umbilical: conditions A and B");
+    html_umbilical(f, r);
     html_runs(f, r);
     fprintf(f,
             "<p class=\"note\">Conditions (paper Table 5): A Hs 0.5 m, &omega;<sub>p</sub> 1 rad/s, no current; "
@@ -577,8 +670,10 @@ int gs_cmd_report(int argc, char **argv)
     }
     if (status == 0 && report_make(r, &err)) status = fail(r, &err);
     if (status == 0 && !r->quiet) fprintf(stderr, "glidesim: wrote %s/index.html\n", r->shown);
-    for (int k = 0; k < SC_COUNT; k++)
+    for (int k = 0; k < SC_COUNT; k++) {
         if (r->loaded[k]) gs_run_data_free(&r->runs[k]);
+        gs_cable_record_free(&r->cables[k]);
+    }
     free(r);
     gs_cli_free(&cli);
     gs_plot_shutdown();

@@ -36,7 +36,11 @@ int gs_run_outputs_write(const gs_run_dir *rd, const gs_scene *sc, const gs_reco
     if (commit_output(rd, "timeseries.csv", &af, gs_output_csv_write(af.f, rec) != 0, err)) return -1;
     /* umbilical.nc and the cable inspection for summary.json */
     gs_umbilical_summary u;
-    if (gs_run_umbilical_write(rd, sc, &rec->cable, &u, err)) return -1;
+    char nc[1400];
+    if (gs_run_umbilical_write(gs_run_dir_path(rd, "umbilical.nc", nc, sizeof nc), sc, &rec->cable, &u, err)) {
+        gs_run_dir_final_path(rd, "umbilical.nc", err->file, sizeof err->file);
+        return -1;
+    }
     int rc = open_output(rd, "summary.json", &af, err);
     if (rc == 0)
         rc = commit_output(rd, "summary.json", &af,

@@ -18,7 +18,7 @@ gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc)
     return s;
 }
 
-int gs_run_umbilical_write(const gs_run_dir *rd, const gs_scene *sc, const gs_cable_record *cable,
+int gs_run_umbilical_write(const char *nc_path, const gs_scene *sc, const gs_cable_record *cable,
                            gs_umbilical_summary *u, gs_error *err)
 {
     memset(u, 0, sizeof *u);
@@ -38,12 +38,8 @@ int gs_run_umbilical_write(const gs_run_dir *rd, const gs_scene *sc, const gs_ca
     fclose(mf);
     gs_netcdf_meta meta = {sc->sim.seed, json, sc->name,
                            sc->sim.vehicle.umbilical.model == GS_UMBILICAL_SPRING ? "spring" : "lumped"};
-    char path[1400];
-    int rc = gs_output_netcdf_write(gs_run_dir_path(rd, "umbilical.nc", path, sizeof path), cable, &meta, err);
+    int rc = gs_output_netcdf_write(nc_path, cable, &meta, err);
     free(json);
-    if (rc) {
-        gs_run_dir_final_path(rd, "umbilical.nc", err->file, sizeof err->file);
-        gs_umbilical_summary_free(u);
-    }
+    if (rc) gs_umbilical_summary_free(u);
     return rc;
 }

@@ -7,16 +7,15 @@
 #include "../analysis/umbilical_summary.h"
 #include "../scene/scene.h"
 #include "../sim/error.h"
-#include "run_dir.h"
 
 /* The analysis settings a scene asks for (fatigue: section; EI). */
 gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc);
 
-/* When cable holds a record (n_nodes >= 2): writes umbilical.nc into rd's
- * staging folder and fills u (free it with gs_umbilical_summary_free);
- * otherwise u is zero (n_nodes 0) and nothing is written. 0, or -1 with err
- * naming the final path. */
-int gs_run_umbilical_write(const gs_run_dir *rd, const gs_scene *sc, const gs_cable_record *cable,
+/* When cable holds a record (n_nodes >= 2): writes it to nc_path (a run
+ * folder's umbilical.nc, in its staging area) and fills u (free it with
+ * gs_umbilical_summary_free); otherwise u is zero (n_nodes 0) and nothing
+ * is written. 0, or -1 with err. */
+int gs_run_umbilical_write(const char *nc_path, const gs_scene *sc, const gs_cable_record *cable,
                            gs_umbilical_summary *u, gs_error *err);
 
 #endif

@@ -103,6 +103,16 @@ static void test_report_page(void **state)
     assert_non_null(sum);
     assert_non_null(strstr(sum, "\"heading\""));
     free(sum);
+    /* the umbilical section: its figures, and the cable records they come from */
+    assert_non_null(strstr(html, "The umbilical: conditions A and B"));
+    assert_non_null(strstr(html, "\"figures/umbilical_kymograph_B.png\""));
+    assert_non_null(strstr(html, "\"figures/rainflow.svg\""));
+    snprintf(path, sizeof path, "%s/runs/turning_B/umbilical.nc", out);
+    size_t nc_len = 0;
+    char *nc = fixture_read(path, &nc_len);
+    assert_non_null(nc);
+    assert_true(nc_len > 1000 && !memcmp(nc, "\x89HDF", 4));
+    free(nc);
     free(html);
     fixture_rm_rf(tmp);
     free(tmp);
