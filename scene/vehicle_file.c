@@ -29,7 +29,8 @@
         NONNEG(sec ".drag_yaw_kg_m2", part.body.drag_yaw_kg_m2, 1e6), POS(sec ".length_m", part.body.length_m, 100),   \
         POS(sec ".beam_m", part.body.beam_m, 100)
 
-static const char *const UMBILICAL_MODELS[] = {"spring", NULL};
+static const char *const UMBILICAL_MODELS[] = {"spring", "lumped", NULL};
+static const char *const CABLE_SCHEMES[] = {"implicit", "explicit", NULL};
 
 static const gs_key_spec VEHICLE_KEYS[] = {
     {"float", GS_KEY_SECTION, 0, 0, 0, 0, 0, 0, NULL},
@@ -57,6 +58,20 @@ static const gs_key_spec VEHICLE_KEYS[] = {
     NONNEG("umbilical.arm_sf_m", v.umbilical.arm_sf_m, 10),
     NONNEG("umbilical.arm_sg_m", v.umbilical.arm_sg_m, 10),
     NONNEG("umbilical.wet_weight_n_m", v.umbilical.wet_weight_n_m, 1e4),
+    /* the lumped cable (docs/model.md 5); zero means the default */
+    {"umbilical.segments", GS_KEY_INT, VOFF(v.umbilical.segments), 0, 0, 1, 400, 0, NULL},
+    POS("umbilical.mass_kg_m", v.umbilical.mass_kg_m, 1e3),
+    POS("umbilical.diameter_m", v.umbilical.diameter_m, 1),
+    POS("umbilical.axial_stiffness_n", v.umbilical.axial_stiffness_n, 1e10),
+    POS("umbilical.damping_ratio", v.umbilical.damping_ratio, 10),
+    POS("umbilical.axial_damping_n_s", v.umbilical.axial_damping_n_s, 1e8),
+    NONNEG("umbilical.cd_normal", v.umbilical.cd_normal, 10),
+    NONNEG("umbilical.cd_tangential", v.umbilical.cd_tangential, 10),
+    NONNEG("umbilical.ca_normal", v.umbilical.ca_normal, 10),
+    NONNEG("umbilical.ca_tangential", v.umbilical.ca_tangential, 10),
+    NONNEG("umbilical.bending_stiffness_n_m2", v.umbilical.bending_stiffness_n_m2, 1e6),
+    {"umbilical.scheme", GS_KEY_ENUM, VOFF(v.umbilical.scheme), 0, 0, 0, 0, 0, CABLE_SCHEMES},
+    {"umbilical.substeps", GS_KEY_INT, VOFF(v.umbilical.substeps), 0, 0, 0, 100000, 0, NULL},
     /* Last: only in a scene's vehicle: section, where the scene reads it. */
     {"file", GS_KEY_SKIP, 0, 0, 0, 0, 0, 0, NULL},
 };

@@ -156,7 +156,7 @@ void gs_model_begin_step(gs_model *m, double t, const double *y)
     if (m->wf->n > 0) gs_wave_phasor_move(&m->phasor, m->wf, y[0], y[1], t);
 }
 
-void gs_model_initial_state(const gs_model *m, double heading, double *y)
+void gs_model_initial_state(gs_model *m, double heading, double *y)
 {
     const gs_vehicle *v = &m->desc->vehicle;
     double hang = v->sg.wet_weight_n + v->umbilical.wet_weight_n_m * v->umbilical.length_m;
@@ -167,6 +167,11 @@ void gs_model_initial_state(const gs_model *m, double heading, double *y)
     sf.down_m = sf_down;
     sf.heading_rad = heading;
     sg.down_m = sf_down + v->umbilical.length_m + stretch;
+    if (v->umbilical.model == GS_UMBILICAL_LUMPED) {
+        /* the cable's own static shape: hanging straight, stretched by its tension */
+        double top[3] = {0.0, 0.0, sf_down};
+        sg.down_m = sf_down + gs_umbilical_lumped_hang(&m->umbilical, top, v->sg.wet_weight_n);
+    }
     sg.heading_rad = heading;
     memcpy(y, &sf, sizeof sf);
     memcpy(y + 8, &sg, sizeof sg);

@@ -42,7 +42,8 @@ void gs_model_rhs(gs_model *m, double t_s, const double *y, double *dydt, gs_mod
 void gs_model_begin_step(gs_model *m, double t_s, const double *y);
 
 /* The still-water equilibrium: float at its loaded draft, glider hanging
- * l_um + W/k below, both at rest on the given heading. */
-void gs_model_initial_state(const gs_model *m, double heading_rad, double *y);
+ * l_um + W/k below, both at rest on the given heading; a lumped cable is put
+ * in its static hanging shape. */
+void gs_model_initial_state(gs_model *m, double heading_rad, double *y);
 
 #endif

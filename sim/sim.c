@@ -10,6 +10,7 @@
 #include "constants.h"
 #include "model.h"
 #include "rk4.h"
+#include "umbilical.h"
 
 struct gs_sim {
     gs_sim_desc desc;
@@ -34,13 +35,17 @@ static int check_step_stability(const gs_sim_desc *d, gs_error *err)
     const gs_body_params *f = &d->vehicle.sf.body, *g = &d->vehicle.sg.body;
     double mf = f->mass_kg + fmin(f->added_mass_surge_kg, fmin(f->added_mass_sway_kg, f->added_mass_heave_kg));
     double mg = g->mass_kg + fmin(g->added_mass_surge_kg, fmin(g->added_mass_sway_kg, g->added_mass_heave_kg));
-    double omega = sqrt(d->vehicle.umbilical.stiffness_n_m * (1.0 / mf + 1.0 / mg));
+    const gs_umbilical_params *u = &d->vehicle.umbilical;
+    /* a lumped cable couples the bodies through its whole-length stiffness EA/L */
+    double k = u->model == GS_UMBILICAL_LUMPED ? u->axial_stiffness_n / u->length_m : u->stiffness_n_m;
+    double omega = sqrt(k * (1.0 / mf + 1.0 / mg));
     const double limit = 2.8;
     if (omega * d->dt_s <= limit) return 0;
     return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "sim.dt_s",
                         "%g s is too long a step for the umbilical's axial mode (%.0f rad/s): RK4 needs "
-                        "omega dt < %.1f, i.e. sim.dt_s < %.4f s (or a softer umbilical.stiffness_n_m)",
-                        d->dt_s, omega, limit, limit / omega);
+                        "omega dt < %.1f, i.e. sim.dt_s < %.4f s (or a softer %s)",
+                        d->dt_s, omega, limit, limit / omega,
+                        u->model == GS_UMBILICAL_LUMPED ? "umbilical.axial_stiffness_n" : "umbilical.stiffness_n_m");
 }
 
 gs_sim_desc gs_sim_desc_resolve(const gs_sim_desc *in)
@@ -49,6 +54,7 @@ gs_sim_desc gs_sim_desc_resolve(const gs_sim_desc *in)
     if (d.dt_s == 0.0) d.dt_s = 0.01;
     if (d.output_period_s == 0.0) d.output_period_s = 0.1;
     if (vehicle_is_zero(&d.vehicle)) d.vehicle = gs_vehicle_paper();
+    gs_umbilical_params_resolve(&d.vehicle.umbilical);
     if (d.vehicle.sg.foil_polar.n == 0) d.vehicle.sg.foil_polar = gs_vehicle_paper().sg.foil_polar;
     d.sea = gs_sea_desc_resolve(&d.sea);
     d.current = gs_current_desc_resolve(&d.current);
@@ -82,6 +88,9 @@ int gs_sim_desc_check(const gs_sim_desc *d, gs_error *err)
     if (!isfinite(d->current.exponent) || d->current.exponent <= 0.0 || d->current.exponent > 1.0)
         return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "current.exponent", "must be in (0, 1], got %.10g",
                             d->current.exponent);
+    if (d->vehicle.umbilical.model == GS_UMBILICAL_LUMPED &&
+        gs_umbilical_lumped_check(&d->vehicle.umbilical, d->dt_s, err))
+        return -1;
     if (gs_vehicle_check(&d->vehicle, err) || gs_control_desc_check(&d->control, err)) return -1;
     return check_step_stability(d, err);
 }
@@ -189,7 +198,8 @@ int gs_sim_step(gs_sim *s, gs_error *err)
     s->stats.steps++;
     s->stats.tension_sum_n += tension;
     if (tension > s->stats.tension_max_n) s->stats.tension_max_n = tension;
-    if (tension <= 0.0) s->stats.slack_steps++;
+    /* slack: some part of the cable carries nothing (for the spring, the cable) */
+    if (s->last.min_n <= 0.0) s->stats.slack_steps++;
     return 0;
 }
 

@@ -11,7 +11,6 @@ int gs_umbilical_make(gs_umbilical *u, const gs_umbilical_params *p, gs_error *e
 
 int gs_umbilical_make_env(gs_umbilical *u, const gs_umbilical_params *p, const gs_umbilical_env *env, gs_error *err)
 {
-    (void)env;
     memset(u, 0, sizeof *u);
     u->params = *p;
     switch (p->model) {
@@ -19,6 +18,8 @@ int gs_umbilical_make_env(gs_umbilical *u, const gs_umbilical_params *p, const g
             u->ops = &gs_umbilical_spring_ops;
             u->n_nodes = 2;
             return 0;
+        case GS_UMBILICAL_LUMPED:
+            return gs_umbilical_lumped_make(u, env, err);
     }
     return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "vehicle.umbilical.model", "unknown umbilical model %d",
                         (int)p->model);

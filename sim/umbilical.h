@@ -100,4 +100,18 @@ void gs_umbilical_spring_forces(const gs_umbilical_params *p, const gs_body_stat
                                 gs_umbilical_forces *out);
 extern const gs_umbilical_ops gs_umbilical_spring_ops;
 
+/* The lumped-mass cable (umbilical_lumped.c). */
+int gs_umbilical_lumped_make(gs_umbilical *u, const gs_umbilical_env *env, gs_error *err);
+/* Checks a resolved lumped cable against a body step dt_s (limits named). */
+int gs_umbilical_lumped_check(const gs_umbilical_params *p, double dt_s, gs_error *err);
+/* Highest axial mode 2 (N/L) sqrt(EA/w), rad/s. */
+double gs_umbilical_lumped_omega_max(const gs_umbilical_params *p);
+/* Puts the cable in its static hanging shape below top (NED) with the
+ * glider's wet weight on its lower end; returns the glider's depth below top. */
+double gs_umbilical_lumped_hang(gs_umbilical *u, const double top[3], double glider_wet_n);
+/* The interior nodes' committed positions (returned) and velocities, [N-1][3]. */
+double *gs_umbilical_lumped_nodes(gs_umbilical *u, double **v);
+/* Sets the committed time (a fixture that steps the cable by itself). */
+void gs_umbilical_lumped_set_time(gs_umbilical *u, double t_s);
+
 #endif

@@ -45,16 +45,37 @@ typedef struct gs_glider_params {
 } gs_glider_params;
 
 typedef enum gs_umbilical_model {
-    GS_UMBILICAL_SPRING = 0 /* the paper's tension-only spring */
+    GS_UMBILICAL_SPRING = 0, /* the paper's tension-only spring */
+    GS_UMBILICAL_LUMPED      /* lumped-mass cable (umbilical_lumped.c) */
 } gs_umbilical_model;
+
+/* How the lumped cable's nodes are integrated (docs/model.md 5). */
+typedef enum gs_cable_scheme {
+    GS_CABLE_IMPLICIT = 0, /* backward Euler, Newton on the axial forces (fast) */
+    GS_CABLE_EXPLICIT      /* velocity Verlet at a small step (the reference) */
+} gs_cable_scheme;
 
 typedef struct gs_umbilical_params {
     gs_umbilical_model model;
-    double stiffness_n_m;  /* k */
-    double length_m;       /* l_um */
+    double stiffness_n_m;  /* k (spring) */
+    double length_m;       /* l_um, the unstretched length */
     double arm_sf_m;       /* l_F, torsion lever on the SF */
     double arm_sg_m;       /* l_G, torsion lever on the SG */
-    double wet_weight_n_m; /* cable wet weight per metre, hung on the SG */
+    double wet_weight_n_m; /* cable wet weight per metre, hung on the SG
+                              (spring); derived from mass and diameter (lumped) */
+    /* lumped: zero means the default of docs/model.md */
+    int segments;                    /* N; 0 -> 20 */
+    double mass_kg_m;                /* in air */
+    double diameter_m;               /* hydrodynamic and displacement */
+    double axial_stiffness_n;        /* EA; 0 -> k l_um */
+    double damping_ratio;            /* of the highest axial mode; 0 -> 1 */
+    double axial_damping_n_s;        /* BA; > 0 overrides damping_ratio */
+    double cd_normal, cd_tangential; /* Morison drag, on d and pi d */
+    double ca_normal, ca_tangential; /* added mass */
+    double bending_stiffness_n_m2;   /* EI; 0 = none */
+    gs_cable_scheme scheme;
+    int substeps;          /* cable steps per body step; 0 -> from the scheme's limit */
+    int axial_damping_off; /* 1: no axial damping at all (tests) */
 } gs_umbilical_params;
 
 typedef struct gs_vehicle {
@@ -68,6 +89,10 @@ gs_vehicle gs_vehicle_paper(void);
 
 /* The SF's static draft with the SG hanging on it: (m g + W) / (rho g A_wp). */
 double gs_vehicle_sf_static_draft_m(const gs_vehicle *v);
+
+/* Fills the lumped cable's defaults (zero fields) and its wet weight per
+ * metre; leaves a spring alone. */
+void gs_umbilical_params_resolve(gs_umbilical_params *p);
 
 /* Rejects non-physical values (negative mass ...). key names the field. */
 int gs_vehicle_check(const gs_vehicle *v, gs_error *err);

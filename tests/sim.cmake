@@ -1,5 +1,5 @@
 # Unit and system tests of the simulation library (sim/).
-foreach(t detmath spectrum wave_field rk4 umbilical umbilical_record hydro control rao model sim_run)
+foreach(t detmath spectrum wave_field rk4 umbilical umbilical_record umbilical_lumped hydro control rao model sim_run)
   gs_add_test(test_${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c LIBS gs_sim)
 endforeach()
 gs_add_test(test_rao_lazy SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_rao_lazy.c LIBS gs_sim)

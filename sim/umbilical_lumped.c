@@ -1,0 +1,782 @@
+/* umbilical_lumped: the umbilical as a lumped-mass cable (the MoorDyn /
+ * OrcaFlex model, Hall & Goupee 2015): N equal segments, N + 1 nodes, the
+ * two end nodes pinned to the bodies' centres (where the paper's spring
+ * acts), the N - 1 interior nodes free with position and velocity.
+ *
+ * Per segment: tension-only axial force EA strain + BA strain rate, damped
+ * only while stretched (a slack segment carries nothing, physics notes (f)).
+ * Per interior node: mass of one segment plus added mass Can across and Cat
+ * along the local tangent, wet weight, Morison drag on the velocity relative
+ * to the water (current profile + wave orbital velocity), Froude-Krylov and
+ * added-mass inertia of the water's acceleration, optional bending EI.
+ *
+ * Time integration (docs/model.md 5): the cable is sub-stepped inside the
+ * body's RK4 step. The fast scheme is backward Euler with the axial forces
+ * (stiffness and damping) implicit, solved by Newton iterations on a
+ * block-tridiagonal 3x3 system (linearised at the predicted end-of-step
+ * positions, which also guesses which segments are taut); drag, weight,
+ * fluid inertia and bending are explicit. The reference scheme is velocity
+ * Verlet at a step below the highest axial mode's limit. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "constants.h"
+#include "current.h"
+#include "detmath.h"
+#include "umbilical.h"
+#include "wave_field.h"
+
+#define MAX_SEGMENTS    400
+#define IMPLICIT_STEP_S 0.005 /* target sub-step of the implicit scheme */
+#define NEWTON_TOL      1e-3  /* node movement of a last Newton update, per segment length */
+#define WATER_UPDATE_S  0.05  /* the water's velocity at the nodes is refreshed at this period */
+
+typedef struct cable_state {
+    double *r, *v; /* [M][3] interior nodes (node i + 1), NED */
+} cable_state;
+
+typedef struct lumped {
+    /* model: constant during the run */
+    int n;              /* segments */
+    int m;              /* interior nodes = n - 1 */
+    double l0;          /* segment length */
+    double ea, ba;      /* N, N s */
+    double node_mass;   /* kg (one segment) */
+    double node_vol;    /* m^3 (one segment) */
+    double node_wet_n;  /* wet weight of one segment, N */
+    double dn, dt_coef; /* 1/2 rho d l0 Cdn, 1/2 rho pi d l0 Cdt */
+    double can, cat, ei;
+    gs_cable_scheme scheme;
+    int substeps; /* per body step (0: computed in begin_step from dt) */
+    double h_max; /* largest stable/accurate cable step */
+    const gs_wave_field *wf;
+    const gs_current_desc *current;
+    /* run data */
+    cable_state c;       /* committed at t_c */
+    cable_state s;       /* scratch for the stage advances */
+    double t_c;          /* committed time */
+    double t0, dt;       /* the body step being taken */
+    double a0[3], b0[3]; /* end positions at the step's start (float, glider) */
+    /* water at the interior nodes: velocity and acceleration at two times */
+    double wt_a, wt_b;
+    double *uw_a, *uw_b, *aw_a, *aw_b; /* [M][3] */
+    int water_valid;
+    /* scratch for one cable step */
+    double *f, *mass, *diag, *off, *rhs, *x, *seg_k, *seg_c, *tens, *vpred, *rpred;
+} lumped;
+
+static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static void body_pos(const gs_body_state *b, double p[3])
+{
+    p[0] = b->north_m;
+    p[1] = b->east_m;
+    p[2] = b->down_m;
+}
+
+static void body_vel(const gs_body_state *b, double v[3])
+{
+    double s, c;
+    gs_sincos(b->heading_rad, &s, &c);
+    v[0] = c * b->u_m_s - s * b->v_m_s;
+    v[1] = s * b->u_m_s + c * b->v_m_s;
+    v[2] = b->w_m_s;
+}
+
+/* --- parameters ----------------------------------------------------------- */
+
+void gs_umbilical_params_resolve(gs_umbilical_params *p)
+{
+    if (p->model != GS_UMBILICAL_LUMPED) return;
+    if (p->segments == 0) p->segments = 20;
+    if (p->mass_kg_m == 0.0) p->mass_kg_m = 0.3; /* docs/model.md 5 */
+    if (p->diameter_m == 0.0) p->diameter_m = 0.015;
+    if (p->axial_stiffness_n == 0.0) p->axial_stiffness_n = p->stiffness_n_m * p->length_m;
+    if (p->damping_ratio == 0.0) p->damping_ratio = 1.0;
+    if (p->cd_normal == 0.0) p->cd_normal = 1.2;
+    if (p->cd_tangential == 0.0) p->cd_tangential = 0.008;
+    if (p->ca_normal == 0.0) p->ca_normal = 1.0;
+    double area = 0.25 * GS_PI * p->diameter_m * p->diameter_m;
+    p->wet_weight_n_m = (p->mass_kg_m - GS_RHO_KG_M3 * area) * GS_G_M_S2;
+}
+
+/* Highest axial mode of the free cable, adjacent nodes out of phase:
+ * omega = 2 (N / L) sqrt(EA / w) (MoorDyn docs/troubleshooting.rst). */
+double gs_umbilical_lumped_omega_max(const gs_umbilical_params *p)
+{
+    double n = p->segments > 0 ? p->segments : 20;
+    return 2.0 * n / p->length_m * sqrt(p->axial_stiffness_n / p->mass_kg_m);
+}
+
+int gs_umbilical_lumped_check(const gs_umbilical_params *p, double dt_s, gs_error *err)
+{
+    if (p->segments < 1 || p->segments > MAX_SEGMENTS)
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "vehicle.umbilical.segments", "must be in [1, %d], got %d",
+                            MAX_SEGMENTS, p->segments);
+    if (p->substeps < 0 || p->substeps > 100000)
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "vehicle.umbilical.substeps", "must be in [0, 100000], got %d",
+                            p->substeps);
+    if (!(p->mass_kg_m > 0.0) || !(p->diameter_m > 0.0) || !(p->axial_stiffness_n > 0.0))
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0,
+                            !(p->mass_kg_m > 0.0)    ? "vehicle.umbilical.mass_kg_m"
+                            : !(p->diameter_m > 0.0) ? "vehicle.umbilical.diameter_m"
+                                                     : "vehicle.umbilical.axial_stiffness_n",
+                            "must be positive");
+    if (!(p->wet_weight_n_m > 0.0))
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "vehicle.umbilical.diameter_m",
+                            "%g m with %g kg/m in air makes the cable float (wet weight %.4g N/m): a lumped cable must "
+                            "sink, i.e. diameter_m < %.6g m",
+                            p->diameter_m, p->mass_kg_m, p->wet_weight_n_m,
+                            sqrt(4.0 * p->mass_kg_m / (GS_RHO_KG_M3 * GS_PI)));
+    /* The explicit reference and the explicit bending term have a step
+     * limit; a user-fixed sub-step count must respect it. */
+    double n = p->segments, l0 = p->length_m / n;
+    double omega = gs_umbilical_lumped_omega_max(p);
+    double h_limit = p->scheme == GS_CABLE_EXPLICIT ? 1.0 / omega : INFINITY; /* Verlet: omega h < 2, margin 2 */
+    if (p->bending_stiffness_n_m2 > 0.0) {
+        /* bending: k ~ 16 EI / l0^3 on a node of mass w l0 */
+        double ob = sqrt(16.0 * p->bending_stiffness_n_m2 / (l0 * l0 * l0) / (p->mass_kg_m * l0));
+        h_limit = fmin(h_limit, 1.0 / ob);
+    }
+    if (p->substeps > 0 && dt_s / p->substeps > h_limit)
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "vehicle.umbilical.substeps",
+                            "%d cable steps per %g s body step is %g s each, beyond the %s limit %.3g s for %d "
+                            "segments: umbilical.substeps >= %d (or 0 for automatic)",
+                            p->substeps, dt_s, dt_s / p->substeps,
+                            p->scheme == GS_CABLE_EXPLICIT ? "explicit scheme's" : "bending term's", h_limit,
+                            p->segments, (int)ceil(dt_s / h_limit));
+    return 0;
+}
+
+/* Cable steps per body step of dt. */
+static int substeps_for(const lumped *L, double dt)
+{
+    if (L->substeps > 0) return L->substeps;
+    double h = fmin(L->h_max, L->scheme == GS_CABLE_IMPLICIT ? IMPLICIT_STEP_S : INFINITY);
+    int k = (int)ceil(dt / h - 1e-9);
+    return k < 1 ? 1 : k;
+}
+
+/* --- forces --------------------------------------------------------------- */
+
+/* Segment j (0-based, joining node j and j + 1) of a chain whose node
+ * positions are got by node(). */
+typedef struct chain {
+    const double *r, *v;   /* interior */
+    const double *ea, *ev; /* float end position and velocity */
+    const double *eb, *evb;
+} chain;
+
+static const double *node_r(const chain *c, int m, int i)
+{
+    return i == 0 ? c->ea : i == m + 1 ? c->eb : c->r + 3 * (i - 1);
+}
+static const double *node_v(const chain *c, int m, int i)
+{
+    return i == 0 ? c->ev : i == m + 1 ? c->evb : c->v + 3 * (i - 1);
+}
+
+/* Segment tension (>= 0) and unit vector from node j to j + 1; optionally
+ * the stiffness and damping Jacobians of the force f = T q on node j. */
+static double segment_mode(const lumped *L, const chain *c, int j, double q[3], double *k, double *cd, int bilateral);
+static double segment(const lumped *L, const chain *c, int j, double q[3], double *k, double *cd)
+{
+    return segment_mode(L, c, j, q, k, cd, 0);
+}
+
+/* bilateral: the force and Jacobian of the stretched law even when the
+ * segment is short (a Newton iterate that holds a segment taut). */
+static double segment_mode(const lumped *L, const chain *c, int j, double q[3], double *k, double *cd, int bilateral)
+{
+    const double *ra = node_r(c, L->m, j), *rb = node_r(c, L->m, j + 1);
+    const double *va = node_v(c, L->m, j), *vb = node_v(c, L->m, j + 1);
+    double d[3] = {rb[0] - ra[0], rb[1] - ra[1], rb[2] - ra[2]};
+    double l = sqrt(dot3(d, d));
+    double inv = l > 0.0 ? 1.0 / l : 0.0;
+    for (int a = 0; a < 3; a++) q[a] = d[a] * inv;
+    double te = L->ea * (l - L->l0) / L->l0;
+    double dv[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
+    double t = te + L->ba * dot3(q, dv) / L->l0;
+    int taut = bilateral || (l > L->l0 && t > 0.0);
+    if (!taut) t = 0.0;
+    if (k) {
+        double a = taut ? L->ea / L->l0 : 0.0, b = taut && te > 0.0 ? te * inv : 0.0, e = taut ? L->ba / L->l0 : 0.0;
+        for (int x = 0; x < 3; x++)
+            for (int y = 0; y < 3; y++) {
+                double qq = q[x] * q[y];
+                k[3 * x + y] = a * qq + b * ((x == y) - qq);
+                cd[3 * x + y] = e * qq;
+            }
+    }
+    return t;
+}
+
+/* Unit tangent at interior node i (1-based) from its neighbours. */
+static void node_tangent(const lumped *L, const chain *c, int i, double q[3])
+{
+    const double *ra = node_r(c, L->m, i - 1), *rb = node_r(c, L->m, i + 1);
+    double d[3] = {rb[0] - ra[0], rb[1] - ra[1], rb[2] - ra[2]};
+    double l = sqrt(dot3(d, d));
+    for (int a = 0; a < 3; a++) q[a] = l > 0.0 ? d[a] / l : (a == 2);
+}
+
+/* The water's velocity and acceleration at interior node i at time t
+ * (linear in time between the two refreshes). */
+static void water_at(const lumped *L, int i, double t, double u[3], double a[3])
+{
+    if (!L->water_valid) {
+        u[0] = u[1] = u[2] = a[0] = a[1] = a[2] = 0.0;
+        return;
+    }
+    double f = L->wt_b > L->wt_a ? (t - L->wt_a) / (L->wt_b - L->wt_a) : 0.0;
+    for (int x = 0; x < 3; x++) {
+        u[x] = L->uw_a[3 * i + x] + f * (L->uw_b[3 * i + x] - L->uw_a[3 * i + x]);
+        a[x] = L->aw_a[3 * i + x] + f * (L->aw_b[3 * i + x] - L->aw_a[3 * i + x]);
+    }
+}
+
+/* Explicit node forces (weight, drag, fluid inertia, bending) into L->f and
+ * the nodes' 3x3 mass matrices into L->mass, at time t. With h > 0 the
+ * drag is made linearly implicit with its coefficient frozen at the step's
+ * start, D(v') = D(v) - C (v' - v), C = dn |v_p| (I - q q^T) + dt |v_q| q q^T,
+ * folded into the mass as M + h C: a light node's drag is then stable at any
+ * step (explicit drag is not once h C / m > 2). */
+static void explicit_forces(lumped *L, const chain *c, double t, double h)
+{
+    for (int i = 0; i < L->m; i++) {
+        double q[3], uw[3], aw[3];
+        node_tangent(L, c, i + 1, q);
+        water_at(L, i, t, uw, aw);
+        const double *v = c->v + 3 * i;
+        double vr[3] = {uw[0] - v[0], uw[1] - v[1], uw[2] - v[2]};
+        double vq = dot3(vr, q), aq = dot3(aw, q);
+        double vp[3] = {vr[0] - vq * q[0], vr[1] - vq * q[1], vr[2] - vq * q[2]};
+        double vpn = sqrt(dot3(vp, vp));
+        double *f = L->f + 3 * i, *mm = L->mass + 9 * i;
+        double rv = GS_RHO_KG_M3 * L->node_vol;
+        for (int x = 0; x < 3; x++) {
+            double ap = aw[x] - aq * q[x];
+            f[x] = L->dn * vpn * vp[x] + L->dt_coef * fabs(vq) * vq * q[x] + rv * (1.0 + L->can) * ap +
+                   rv * (1.0 + L->cat) * aq * q[x];
+            for (int y = 0; y < 3; y++) {
+                double qq = q[x] * q[y];
+                mm[3 * x + y] = L->node_mass * (x == y) + rv * (L->can * ((x == y) - qq) + L->cat * qq) +
+                                h * (L->dn * vpn * ((x == y) - qq) + L->dt_coef * fabs(vq) * qq);
+            }
+        }
+        f[2] += L->node_wet_n;
+    }
+    if (L->ei > 0.0) {
+        /* discrete bending energy sum EI / l0 (1 - t_{j-1} . t_j) at node j */
+        for (int j = 1; j <= L->m; j++) {
+            const double *ra = node_r(c, L->m, j - 1), *rb = node_r(c, L->m, j), *rc = node_r(c, L->m, j + 1);
+            double d1[3] = {rb[0] - ra[0], rb[1] - ra[1], rb[2] - ra[2]};
+            double d2[3] = {rc[0] - rb[0], rc[1] - rb[1], rc[2] - rb[2]};
+            double l1 = sqrt(dot3(d1, d1)), l2 = sqrt(dot3(d2, d2));
+            if (l1 <= 0.0 || l2 <= 0.0) continue;
+            double t1[3] = {d1[0] / l1, d1[1] / l1, d1[2] / l1}, t2[3] = {d2[0] / l2, d2[1] / l2, d2[2] / l2};
+            double cth = dot3(t1, t2), k = L->ei / L->l0;
+            /* E = k (1 - t1.t2); dE/dd1 = -k (t2 - cth t1)/l1, dE/dd2 = -k (t1 - cth t2)/l2 */
+            double g1[3], g2[3];
+            for (int x = 0; x < 3; x++) {
+                g1[x] = -k * (t2[x] - cth * t1[x]) / l1;
+                g2[x] = -k * (t1[x] - cth * t2[x]) / l2;
+            }
+            /* d1 = rb - ra, d2 = rc - rb: force = -dE/dr */
+            for (int x = 0; x < 3; x++) {
+                if (j - 1 >= 1) L->f[3 * (j - 2) + x] += g1[x];
+                L->f[3 * (j - 1) + x] += -g1[x] + g2[x];
+                if (j + 1 <= L->m) L->f[3 * j + x] -= g2[x];
+            }
+        }
+    }
+}
+
+/* --- small 3x3 algebra ---------------------------------------------------- */
+
+static void inv3(const double *a, double *o)
+{
+    double c0 = a[4] * a[8] - a[5] * a[7], c1 = a[5] * a[6] - a[3] * a[8], c2 = a[3] * a[7] - a[4] * a[6];
+    double det = a[0] * c0 + a[1] * c1 + a[2] * c2, id = 1.0 / det;
+    o[0] = c0 * id;
+    o[1] = (a[2] * a[7] - a[1] * a[8]) * id;
+    o[2] = (a[1] * a[5] - a[2] * a[4]) * id;
+    o[3] = c1 * id;
+    o[4] = (a[0] * a[8] - a[2] * a[6]) * id;
+    o[5] = (a[2] * a[3] - a[0] * a[5]) * id;
+    o[6] = c2 * id;
+    o[7] = (a[1] * a[6] - a[0] * a[7]) * id;
+    o[8] = (a[0] * a[4] - a[1] * a[3]) * id;
+}
+
+static void mul33(const double *a, const double *b, double *o)
+{
+    for (int x = 0; x < 3; x++)
+        for (int y = 0; y < 3; y++) o[3 * x + y] = a[3 * x] * b[y] + a[3 * x + 1] * b[3 + y] + a[3 * x + 2] * b[6 + y];
+}
+
+static void mulv(const double *a, const double *v, double *o)
+{
+    for (int x = 0; x < 3; x++) o[x] = a[3 * x] * v[0] + a[3 * x + 1] * v[1] + a[3 * x + 2] * v[2];
+}
+
+/* Solves the symmetric block-tridiagonal system (diag[i], off[i] joining i
+ * and i + 1) for x; destroys diag and rhs (block Thomas algorithm). */
+static void block_tridiag_solve(int m, double *diag, const double *off, double *rhs, double *x)
+{
+    double inv[9], w[9], tmp[3];
+    for (int i = 1; i < m; i++) {
+        inv3(diag + 9 * (i - 1), inv);
+        mul33(off + 9 * (i - 1), inv, w); /* O D^-1 (O symmetric) */
+        double wo[9];
+        mul33(w, off + 9 * (i - 1), wo);
+        for (int a = 0; a < 9; a++) diag[9 * i + a] -= wo[a];
+        mulv(w, rhs + 3 * (i - 1), tmp);
+        for (int a = 0; a < 3; a++) rhs[3 * i + a] -= tmp[a];
+    }
+    for (int i = m - 1; i >= 0; i--) {
+        double b[3] = {rhs[3 * i], rhs[3 * i + 1], rhs[3 * i + 2]};
+        if (i < m - 1) {
+            mulv(off + 9 * i, x + 3 * (i + 1), tmp);
+            for (int a = 0; a < 3; a++) b[a] -= tmp[a];
+        }
+        inv3(diag + 9 * i, inv);
+        mulv(inv, b, x + 3 * i);
+    }
+}
+
+/* --- one cable step ------------------------------------------------------- */
+
+/* Implicit step of h: ends move to ea1/eb1 with velocities eva/evb. */
+static void step_implicit(lumped *L, cable_state *s, double t, double h, const double *ea1, const double *eb1,
+                          const double *eva, const double *evb)
+{
+    int m = L->m, nseg = L->n;
+    double *r = s->r, *v = s->v, *vn = L->vpred, *rn = L->rpred;
+    chain c0 = {r, v, ea1, eva, eb1, evb};
+    explicit_forces(L, &c0, t, h); /* explicit parts at the step's start */
+    memcpy(vn, v, 3 * (size_t)m * sizeof *vn);
+    /* which segments are taut in the linearisation, after the solve, and
+     * held taut (bilateral) once Newton has cycled */
+    char *taut = (char *)L->tens, *taut_new = taut + nseg, *held = taut_new + nseg;
+    memset(held, 0, (size_t)nseg);
+    for (int a = 0; a < 3 * m; a++) rn[a] = r[a] + h * vn[a];
+    for (int it = 0; it < 12; it++) {
+        chain c = {rn, vn, ea1, eva, eb1, evb};
+        /* residual R = M (vn - v) - h (F_explicit + F_axial(rn, vn)); A = M + h C + h^2 K */
+        for (int i = 0; i < m; i++) {
+            const double *mm = L->mass + 9 * i;
+            double dv[3] = {vn[3 * i] - v[3 * i], vn[3 * i + 1] - v[3 * i + 1], vn[3 * i + 2] - v[3 * i + 2]}, md[3];
+            mulv(mm, dv, md);
+            for (int x = 0; x < 3; x++) L->rhs[3 * i + x] = -(md[x] - h * L->f[3 * i + x]);
+            memcpy(L->diag + 9 * i, mm, 9 * sizeof(double));
+        }
+        for (int j = 0; j < nseg; j++) {
+            double q[3], *k = L->seg_k, *cd = L->seg_c;
+            double t_j = segment_mode(L, &c, j, q, k, cd, held[j]);
+            taut[j] = held[j] || t_j > 0.0;
+            double blk[9];
+            for (int a = 0; a < 9; a++) blk[a] = h * cd[a] + h * h * k[a];
+            /* force T q on node j (interior index j - 1), -T q on node j + 1 */
+            if (j >= 1) {
+                for (int x = 0; x < 3; x++) L->rhs[3 * (j - 1) + x] += h * t_j * q[x];
+                for (int a = 0; a < 9; a++) L->diag[9 * (j - 1) + a] += blk[a];
+            }
+            if (j + 1 <= m) {
+                for (int x = 0; x < 3; x++) L->rhs[3 * j + x] -= h * t_j * q[x];
+                for (int a = 0; a < 9; a++) L->diag[9 * j + a] += blk[a];
+            }
+            if (j >= 1 && j + 1 <= m)
+                for (int a = 0; a < 9; a++) L->off[9 * (j - 1) + a] = -blk[a];
+        }
+        if (m > 0) block_tridiag_solve(m, L->diag, L->off, L->rhs, L->x);
+        double dmax = 0.0, vmax = 0.0;
+        for (int a = 0; a < 3 * m; a++) {
+            vn[a] += L->x[a];
+            rn[a] = r[a] + h * vn[a];
+            dmax = fmax(dmax, fabs(L->x[a]));
+            vmax = fmax(vmax, fabs(vn[a]));
+        }
+        /* done when the solve stayed inside the linearisation's taut set
+         * (the model was then exact up to the geometric terms) */
+        int same = 1;
+        for (int j = 0; j < nseg; j++) {
+            double q[3];
+            taut_new[j] = segment(L, &c, j, q, NULL, NULL) > 0.0;
+            same &= taut_new[j] == taut[j];
+        }
+        /* ... and the update moved the nodes by little against a segment:
+         * a violent change of shape (a bowed cable snapping straight) is
+         * iterated for its geometry too */
+        if ((same && h * dmax < NEWTON_TOL * L->l0) || dmax <= 1e-12 * (1.0 + vmax)) break;
+        /* a semismooth Newton can cycle between taut sets: from the third
+         * iteration on a segment once taut stays taut for this step, so the
+         * set only grows and the iteration ends */
+        if (it >= 2)
+            for (int j = 0; j < nseg; j++) held[j] |= taut[j];
+    }
+    for (int a = 0; a < 3 * m; a++) {
+        v[a] = vn[a];
+        r[a] += h * vn[a];
+    }
+}
+
+/* Axial forces only (tension), into acc = M^-1 (f_explicit + f_axial). */
+static void accelerations(lumped *L, const chain *c, double t, double *acc)
+{
+    explicit_forces(L, c, t, 0.0);
+    for (int j = 0; j < L->n; j++) {
+        double q[3];
+        double tj = segment(L, c, j, q, NULL, NULL);
+        for (int x = 0; x < 3; x++) {
+            if (j >= 1) L->f[3 * (j - 1) + x] += tj * q[x];
+            if (j + 1 <= L->m) L->f[3 * j + x] -= tj * q[x];
+        }
+    }
+    for (int i = 0; i < L->m; i++) {
+        double inv[9];
+        inv3(L->mass + 9 * i, inv);
+        mulv(inv, L->f + 3 * i, acc + 3 * i);
+    }
+}
+
+/* Velocity Verlet (kick-drift-kick) step of h, the ends moving linearly
+ * from ea0/eb0 to ea1/eb1 with velocities eva/evb. */
+static void step_explicit(lumped *L, cable_state *s, double t, double h, const double *ea0, const double *eb0,
+                          const double *ea1, const double *eb1, const double *eva, const double *evb)
+{
+    int n3 = 3 * L->m;
+    double *acc = L->x;
+    chain c0 = {s->r, s->v, ea0, eva, eb0, evb};
+    accelerations(L, &c0, t, acc);
+    for (int a = 0; a < n3; a++) {
+        s->v[a] += 0.5 * h * acc[a];
+        s->r[a] += h * s->v[a];
+    }
+    chain c1 = {s->r, s->v, ea1, eva, eb1, evb};
+    accelerations(L, &c1, t + h, acc);
+    for (int a = 0; a < n3; a++) s->v[a] += 0.5 * h * acc[a];
+}
+
+/* Advances state s from t over tau with the ends moving linearly from
+ * (a0, b0) to (a1, b1). */
+static void advance(lumped *L, cable_state *s, double t, double tau, const double *a0, const double *b0,
+                    const double *a1, const double *b1, int nsub)
+{
+    if (tau <= 0.0 || nsub < 1) return;
+    double h = tau / nsub;
+    double eva[3], evb[3];
+    for (int x = 0; x < 3; x++) {
+        eva[x] = (a1[x] - a0[x]) / tau;
+        evb[x] = (b1[x] - b0[x]) / tau;
+    }
+    for (int k = 0; k < nsub; k++) {
+        double f0 = (double)k / nsub, f1 = (double)(k + 1) / nsub;
+        double ea0[3], eb0[3], ea1[3], eb1[3];
+        for (int x = 0; x < 3; x++) {
+            ea0[x] = a0[x] + f0 * (a1[x] - a0[x]);
+            eb0[x] = b0[x] + f0 * (b1[x] - b0[x]);
+            ea1[x] = a0[x] + f1 * (a1[x] - a0[x]);
+            eb1[x] = b0[x] + f1 * (b1[x] - b0[x]);
+        }
+        if (L->scheme == GS_CABLE_EXPLICIT)
+            step_explicit(L, s, t + k * h, h, ea0, eb0, ea1, eb1, eva, evb);
+        else
+            step_implicit(L, s, t + k * h, h, ea1, eb1, eva, evb);
+    }
+}
+
+/* End forces of a chain state on the bodies. */
+static void end_forces(const lumped *L, const chain *c, const gs_umbilical_params *p, const gs_body_state *sf,
+                       const gs_body_state *sg, gs_umbilical_forces *out, gs_umbilical_tensions *tt)
+{
+    double q[3], tmin = INFINITY, top = 0.0, bottom = 0.0;
+    for (int j = 0; j < L->n; j++) {
+        double tj = segment(L, c, j, q, NULL, NULL);
+        tmin = fmin(tmin, tj);
+        if (j == 0) {
+            top = tj;
+            for (int x = 0; x < 3; x++) out->f_sf_ned[x] = tj * q[x];
+        }
+        if (j == L->n - 1) {
+            bottom = tj;
+            for (int x = 0; x < 3; x++) out->f_sg_ned[x] = -tj * q[x];
+        }
+    }
+    /* the end half-segments' wet weight hangs on the bodies */
+    out->f_sf_ned[2] += 0.5 * L->node_wet_n;
+    out->f_sg_ned[2] += 0.5 * L->node_wet_n;
+    double s = gs_sin(sg->heading_rad - sf->heading_rad);
+    out->n_sf_nm = top * p->arm_sf_m * s;
+    out->n_sg_nm = -bottom * p->arm_sg_m * s;
+    out->tension_n = top;
+    if (tt) {
+        tt->top_n = top;
+        tt->bottom_n = bottom;
+        tt->min_n = tmin;
+    }
+}
+
+/* --- water ----------------------------------------------------------------- */
+
+static void water_eval(const lumped *L, const double *r, double t, double *uw, double *aw)
+{
+    for (int i = 0; i < L->m; i++) {
+        const double *p = r + 3 * i;
+        double z = p[2] > 0.0 ? p[2] : 0.0;
+        double u[3] = {0, 0, 0}, a[3] = {0, 0, 0};
+        if (L->wf && L->wf->n > 0) {
+            gs_wave_kinematics k;
+            gs_wave_field_kinematics(L->wf, p[0], p[1], z, t, &k);
+            memcpy(u, k.vel_m_s, sizeof u);
+            memcpy(a, k.acc_m_s2, sizeof a);
+        }
+        if (L->current && L->current->speed_m_s != 0.0) {
+            double vn, ve;
+            gs_current_velocity(L->current, z, &vn, &ve);
+            u[0] += vn;
+            u[1] += ve;
+        }
+        memcpy(uw + 3 * i, u, sizeof u);
+        memcpy(aw + 3 * i, a, sizeof a);
+    }
+}
+
+/* Keeps [wt_a, wt_b] covering [t, t + dt]: evaluates the water at the
+ * committed node positions every WATER_UPDATE_S (a whole number of steps). */
+static void water_refresh(lumped *L, double t, double dt)
+{
+    int has = (L->wf && L->wf->n > 0) || (L->current && L->current->speed_m_s != 0.0);
+    if (!has || L->m == 0) return;
+    if (L->water_valid && t + dt <= L->wt_b + 1e-9 * dt) return;
+    long k = (long)floor(WATER_UPDATE_S / dt + 0.5);
+    if (k < 1) k = 1;
+    if (!L->water_valid) {
+        water_eval(L, L->c.r, t, L->uw_b, L->aw_b);
+        L->wt_b = t;
+    }
+    double *tu = L->uw_a, *ta = L->aw_a;
+    L->uw_a = L->uw_b, L->aw_a = L->aw_b, L->wt_a = L->wt_b;
+    L->uw_b = tu, L->aw_b = ta;
+    L->wt_b = t + (double)k * dt;
+    water_eval(L, L->c.r, L->wt_b, L->uw_b, L->aw_b);
+    L->water_valid = 1;
+}
+
+/* --- ops ------------------------------------------------------------------- */
+
+static void lumped_begin_step(gs_umbilical *u, double t, double dt, const gs_body_state *sf, const gs_body_state *sg)
+{
+    lumped *L = u->data;
+    L->t0 = t;
+    L->dt = dt;
+    body_pos(sf, L->a0);
+    body_pos(sg, L->b0);
+    water_refresh(L, t, dt);
+}
+
+static void lumped_stage(gs_umbilical *u, double t, const gs_body_state *sf, const gs_body_state *sg,
+                         gs_umbilical_forces *out)
+{
+    lumped *L = u->data;
+    double a1[3], b1[3], va[3], vb[3];
+    body_pos(sf, a1);
+    body_pos(sg, b1);
+    body_vel(sf, va);
+    body_vel(sg, vb);
+    double tau = t - L->t_c;
+    if (t < 0.0 || tau <= 1e-9 * (L->dt > 0 ? L->dt : 1.0)) {
+        chain c = {L->c.r, L->c.v, a1, va, b1, vb};
+        end_forces(L, &c, &u->params, sf, sg, out, NULL);
+        return;
+    }
+    size_t n3 = 3 * (size_t)L->m;
+    memcpy(L->s.r, L->c.r, n3 * sizeof(double));
+    memcpy(L->s.v, L->c.v, n3 * sizeof(double));
+    int nsub = (int)ceil(substeps_for(L, L->dt) * tau / L->dt - 1e-9);
+    advance(L, &L->s, L->t_c, tau, L->a0, L->b0, a1, b1, nsub);
+    chain c = {L->s.r, L->s.v, a1, va, b1, vb};
+    end_forces(L, &c, &u->params, sf, sg, out, NULL);
+}
+
+static int lumped_end_step(gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg, gs_error *err)
+{
+    lumped *L = u->data;
+    double a1[3], b1[3];
+    body_pos(sf, a1);
+    body_pos(sg, b1);
+    advance(L, &L->c, L->t_c, L->dt, L->a0, L->b0, a1, b1, substeps_for(L, L->dt));
+    L->t_c = L->t0 + L->dt;
+    for (int a = 0; a < 3 * L->m; a++)
+        if (!isfinite(L->c.r[a]) || !isfinite(L->c.v[a]) || fabs(L->c.v[a]) > 1e3)
+            return gs_error_set(err, GS_ERR_DIVERGED, NULL, 0, "umbilical",
+                                "simulation diverged at t = %.2f s: umbilical node %d velocity is %g m/s (try more "
+                                "umbilical.substeps or fewer umbilical.segments)",
+                                L->t_c, a / 3 + 1, L->c.v[a]);
+    return 0;
+}
+
+static void lumped_snapshot(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg, double *node,
+                            double *tension, double *strain)
+{
+    const lumped *L = u->data;
+    double a[3], b[3], va[3], vb[3];
+    body_pos(sf, a);
+    body_pos(sg, b);
+    body_vel(sf, va);
+    body_vel(sg, vb);
+    chain c = {L->c.r, L->c.v, a, va, b, vb};
+    for (int i = 0; i <= L->n; i++) memcpy(node + 3 * i, node_r(&c, L->m, i), 3 * sizeof(double));
+    for (int j = 0; j < L->n; j++) {
+        double q[3];
+        tension[j] = segment(L, &c, j, q, NULL, NULL);
+        const double *ra = node + 3 * j, *rb = node + 3 * (j + 1);
+        double d[3] = {rb[0] - ra[0], rb[1] - ra[1], rb[2] - ra[2]};
+        strain[j] = (sqrt(dot3(d, d)) - L->l0) / L->l0;
+    }
+}
+
+static void lumped_tensions(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,
+                            gs_umbilical_tensions *out)
+{
+    const lumped *L = u->data;
+    double a[3], b[3], va[3], vb[3];
+    body_pos(sf, a);
+    body_pos(sg, b);
+    body_vel(sf, va);
+    body_vel(sg, vb);
+    chain c = {L->c.r, L->c.v, a, va, b, vb};
+    gs_umbilical_forces f;
+    end_forces(L, &c, &u->params, sf, sg, &f, out);
+}
+
+static void lumped_free(gs_umbilical *u)
+{
+    lumped *L = u->data;
+    if (!L) return;
+    free(L->c.r); /* one block: see lumped_make */
+    free(L);
+}
+
+static const gs_umbilical_ops lumped_ops = {
+    .begin_step = lumped_begin_step,
+    .stage = lumped_stage,
+    .end_step = lumped_end_step,
+    .snapshot = lumped_snapshot,
+    .tensions = lumped_tensions,
+    .free = lumped_free,
+};
+
+int gs_umbilical_lumped_make(gs_umbilical *u, const gs_umbilical_env *env, gs_error *err)
+{
+    const gs_umbilical_params *p = &u->params;
+    if (p->segments < 1 || p->segments > MAX_SEGMENTS || !(p->mass_kg_m > 0.0) || !(p->axial_stiffness_n > 0.0))
+        return gs_error_set(err, GS_ERR_INPUT, NULL, 0, "vehicle.umbilical", "unresolved lumped-cable parameters");
+    lumped *L = calloc(1, sizeof *L);
+    if (!L) return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+    L->n = p->segments;
+    L->m = p->segments - 1;
+    L->l0 = p->length_m / p->segments;
+    L->ea = p->axial_stiffness_n;
+    double w = p->mass_kg_m, area = 0.25 * GS_PI * p->diameter_m * p->diameter_m;
+    /* BA = zeta (L/N) sqrt(EA w) (MoorDyn docs/troubleshooting.rst) */
+    L->ba = p->axial_damping_off         ? 0.0
+            : p->axial_damping_n_s > 0.0 ? p->axial_damping_n_s
+                                         : p->damping_ratio * L->l0 * sqrt(L->ea * w);
+    L->node_mass = w * L->l0;
+    L->node_vol = area * L->l0;
+    L->node_wet_n = (w - GS_RHO_KG_M3 * area) * GS_G_M_S2 * L->l0;
+    L->dn = 0.5 * GS_RHO_KG_M3 * p->diameter_m * L->l0 * p->cd_normal;
+    L->dt_coef = 0.5 * GS_RHO_KG_M3 * GS_PI * p->diameter_m * L->l0 * p->cd_tangential;
+    L->can = p->ca_normal;
+    L->cat = p->ca_tangential;
+    L->ei = p->bending_stiffness_n_m2;
+    L->scheme = p->scheme;
+    L->substeps = p->substeps;
+    double omega = gs_umbilical_lumped_omega_max(p);
+    L->h_max = p->scheme == GS_CABLE_EXPLICIT ? 1.0 / omega : INFINITY;
+    if (L->ei > 0.0) L->h_max = fmin(L->h_max, 1.0 / sqrt(16.0 * L->ei / (L->l0 * L->l0 * L->l0) / L->node_mass));
+    L->wf = env ? env->wf : NULL;
+    L->current = env ? env->current : NULL;
+    size_t m = (size_t)(L->m > 0 ? L->m : 1);
+    /* one block: r, v (committed), r, v (scratch), 4 water arrays, f, rhs, x,
+     * vpred, rpred (3m each), mass, diag, off (9m each), seg_k, seg_c (9) */
+    size_t total = 15 * 3 * m + 3 * 9 * m + 18;
+    double *blk = calloc(total, sizeof *blk);
+    if (!blk) {
+        free(L);
+        return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+    }
+    double *q = blk;
+#define TAKE(ptr, k)                                                                                                   \
+    do {                                                                                                               \
+        (ptr) = q;                                                                                                     \
+        q += (k);                                                                                                      \
+    } while (0)
+    TAKE(L->c.r, 3 * m);
+    TAKE(L->c.v, 3 * m);
+    TAKE(L->s.r, 3 * m);
+    TAKE(L->s.v, 3 * m);
+    TAKE(L->uw_a, 3 * m);
+    TAKE(L->uw_b, 3 * m);
+    TAKE(L->aw_a, 3 * m);
+    TAKE(L->aw_b, 3 * m);
+    TAKE(L->f, 3 * m);
+    TAKE(L->rhs, 3 * m);
+    TAKE(L->x, 3 * m);
+    TAKE(L->vpred, 3 * m);
+    TAKE(L->rpred, 3 * m);
+    TAKE(L->tens, 2 * m + 2); /* taut flags: 3 n chars fit in 2 (n + 1) doubles */
+    TAKE(L->mass, 9 * m);
+    TAKE(L->diag, 9 * m);
+    TAKE(L->off, 9 * m);
+    TAKE(L->seg_k, 9);
+    TAKE(L->seg_c, 9);
+#undef TAKE
+    u->data = L;
+    u->ops = &lumped_ops;
+    u->n_nodes = p->segments + 1;
+    u->state_size = 6 * L->m;
+    return 0;
+}
+
+/* The static shape under gravity alone, hanging straight down from the
+ * float's centre `top`: segment j carries the glider's wet weight plus the
+ * wet weight of the nodes below it; each stretches by T l0 / EA. Returns
+ * the glider's centre depth below top (the stretched length). */
+double gs_umbilical_lumped_hang(gs_umbilical *u, const double top[3], double glider_wet_n)
+{
+    lumped *L = u->data;
+    double z = top[2];
+    for (int j = 0; j < L->n; j++) {
+        /* nodes j+1 .. m below segment j (interior), plus the glider end's half segment */
+        double below = (double)(L->m - j) * L->node_wet_n + 0.5 * L->node_wet_n;
+        double t = glider_wet_n + below;
+        z += L->l0 * (1.0 + t / L->ea);
+        if (j < L->m) {
+            L->c.r[3 * j] = top[0];
+            L->c.r[3 * j + 1] = top[1];
+            L->c.r[3 * j + 2] = z;
+        }
+    }
+    memset(L->c.v, 0, 3 * (size_t)(L->m > 0 ? L->m : 1) * sizeof(double));
+    L->water_valid = 0;
+    L->t_c = 0.0;
+    return z - top[2];
+}
+
+/* The interior node states (for tests and tools): r, v [M][3]. */
+double *gs_umbilical_lumped_nodes(gs_umbilical *u, double **v)
+{
+    lumped *L = u->data;
+    if (v) *v = L->c.v;
+    return L->c.r;
+}
+
+void gs_umbilical_lumped_set_time(gs_umbilical *u, double t_s)
+{
+    lumped *L = u->data;
+    L->t_c = t_s;
+    L->water_valid = 0;
+}
