@@ -31,6 +31,8 @@ typedef struct gs_render_desc {
     int width, height; /* even, >= 16; required */
     gs_gl_backend backend;
     gs_camera_desc camera;
+    int inset;                   /* 1: a second view in the bottom-right corner */
+    gs_camera_desc inset_camera; /* its camera (side, top, umbilical) */
     gs_sea_mesh_desc sea;
     gs_aa_mode aa;             /* anti-aliasing: 0 -> FXAA (post-process) */
     int msaa;                  /* samples with GS_AA_MSAA: 0 -> 4 (clamped to GL_MAX_SAMPLES) */
@@ -41,6 +43,8 @@ typedef struct gs_render_desc {
     const gs_vehicle *vehicle; /* draft, umbilical length; NULL or unresolved -> paper */
     double hs_m, tp_s;         /* sea state for the HUD text (0 = calm) */
     const char *title;         /* HUD title line, e.g. the scene name; NULL -> none */
+    uint64_t seed;             /* the run's seed: draws the short-wave detail layer */
+    int sea_detail;            /* -1: no short-wave detail (the simulated sea only) */
     gs_frame_overlay_fn overlay;
     void *overlay_user;
 } gs_render_desc;

@@ -11,6 +11,7 @@
 #include "figure_layout.h"
 #include "frame_queue.h"
 #include "render_run.h"
+#include "title_card.h"
 
 static double wall_now(void)
 {
@@ -40,20 +41,33 @@ int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc
     if (gs_aa_mode_parse(rs->antialias, &d->aa) != 0)
         return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.antialias",
                             "unknown anti-aliasing '%s' (fxaa, msaa, none)", rs->antialias);
+    d->inset = 0;
+    if (rs->inset[0] && strcmp(rs->inset, "none")) {
+        if (strcmp(rs->inset, "side") && strcmp(rs->inset, "top") && strcmp(rs->inset, "umbilical"))
+            return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.inset",
+                                "unknown inset '%s' (side, top, umbilical, none)", rs->inset);
+        gs_camera_kind_parse(rs->inset, &d->inset_camera.kind);
+        d->inset = 1;
+    }
     d->camera.distance_m = rs->camera_distance_m;
     d->camera.elevation_deg = rs->camera_elevation_deg;
     d->camera.azimuth_deg = rs->camera_azimuth_deg;
     d->camera.fov_deg = rs->camera_fov_deg;
     d->tension_max_n = rs->tension_max_n;
+    d->seed = sim->seed;
+    d->sea_detail = rs->sea_detail;
     d->vehicle = &sim->vehicle;
     d->hs_m = sim->sea.hs_m;
     d->tp_s = sim->sea.peak_frequency_rad_s > 0 ? 2.0 * GS_PI / sim->sea.peak_frequency_rad_s : sim->sea.peak_period_s;
     return 0;
 }
 
+double gs_render_time_scale(const gs_render_settings *rs) { return rs->time_scale > 0 ? rs->time_scale : 1.0; }
+
 long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim, double *t0)
 {
-    double fps = rs->fps > 0 ? rs->fps : 30.0;
+    /* video frames per simulated second */
+    double fps = (rs->fps > 0 ? rs->fps : 30.0) / gs_render_time_scale(rs);
     double start = rs->start_s > 0 ? rs->start_s : 0.0;
     double end = rs->end_s > 0 && rs->end_s < sim->duration_s ? rs->end_s : sim->duration_s;
     if (t0) *t0 = start;
@@ -144,6 +158,21 @@ static int stepper_finish(stepper *st, gs_error *err)
     return 0;
 }
 
+/* render.title (default: the scene name) over the sea state; "none": no card.
+ * NULL also when the card cannot be made (the video is still right). */
+static gs_title_card *make_title_card(const gs_render_run_desc *d, const gs_render_desc *rd, int w, int h)
+{
+    const char *title = d->settings->title[0] ? d->settings->title : d->title;
+    if (!title || !strcmp(title, "none")) return NULL;
+    char sub[160];
+    if (rd->hs_m > 0)
+        snprintf(sub, sizeof sub, "Sea state: Hs %.2f m, Tp %.1f s (JONSWAP), seed %llu", rd->hs_m, rd->tp_s,
+                 (unsigned long long)rd->seed);
+    else
+        snprintf(sub, sizeof sub, "Calm water, seed %llu", (unsigned long long)rd->seed);
+    return gs_title_card_make(w, h, title, sub);
+}
+
 int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_result *res, gs_error *err)
 {
     double t_start = wall_now();
@@ -154,7 +183,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     rd.overlay = d->overlay;
     rd.overlay_user = d->overlay_user;
     int fps = (int)floor((d->settings->fps > 0 ? d->settings->fps : 30.0) + 0.5);
-    double t0;
+    double t0, sim_per_frame_s = gs_render_time_scale(d->settings) / fps;
     long nframes = gs_render_frame_count(d->settings, d->sim, &t0);
 
     int frame_w = rd.width, frame_h = rd.height;
@@ -199,6 +228,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
         return -1;
     }
     snprintf(res->codec, sizeof res->codec, "%s", gs_frame_queue_codec(q));
+    gs_title_card *card = make_title_card(d, &rd, frame_w, frame_h);
 
     stepper st;
     memset(&st, 0, sizeof st);
@@ -216,10 +246,12 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
             break;
         }
         int more = k + 1 < nframes;
-        if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) / fps, &next, &cable_next, err)) != 0) break;
+        if (more && (rc = stepper_sample_at(&st, t0 + (double)(k + 1) * sim_per_frame_s, &next, &cable_next, err)) != 0)
+            break;
         if ((rc = gs_renderer_set_cable(r, &cable, err)) != 0) break;
         if ((rc = gs_renderer_frame_ahead(r, wf, &s, more ? &next : NULL, view, err)) != 0) break;
         if (fig && (rc = gs_figure_layout_compose(fig, view, s.t_s, rgba, err)) != 0) break;
+        if (card && k < fps) gs_title_card_draw(card, rgba); /* the first second of video */
         char png[1100] = "";
         if (d->png_dir && k % every == 0) {
             snprintf(png, sizeof png, "%s/frame_%06ld.png", d->png_dir, k);
@@ -245,6 +277,7 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     }
     if (view != rgba) free(view);
     free(rgba);
+    gs_title_card_free(card);
     gs_figure_layout_free(fig);
     gs_renderer_free(r);
     gs_sim_free(sim);

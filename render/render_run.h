@@ -16,7 +16,10 @@
  * checked; err->key names the render.* key). */
 int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc *sim, gs_render_desc *out,
                                  gs_error *err);
-/* Number of frames and the first frame's time for these settings. */
+/* render.time_scale resolved: simulated seconds per video second. */
+double gs_render_time_scale(const gs_render_settings *rs);
+/* Number of frames and the first frame's time for these settings
+ * (frames = simulated span x fps / time_scale). */
 long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim, double *t0_s);
 
 typedef void (*gs_render_progress_fn)(void *user, long frames_done, long frames_total);

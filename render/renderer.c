@@ -13,8 +13,11 @@
 #include "hud.h"
 #include "render.h"
 #include "scene_draw.h"
+#include "sea_detail.h"
 
 #define GS_TRAIL_MAX 20000
+
+static void inset_rect(const struct gs_renderer *r, int *x, int *y, int *w, int *h);
 
 struct gs_renderer {
     gs_render_desc desc;
@@ -26,8 +29,14 @@ struct gs_renderer {
     int pre_running, pre_failed;
     const gs_wave_field *pre_wf;
     double pre_t_s, pre_north_m, pre_east_m;
+    /* short-wave detail: made from the wave field at the first frame; this
+     * frame's slope tiles and the next frame's (computed with its sea) */
+    gs_sea_detail detail;
+    const gs_wave_field *detail_wf;
+    float *detail_cur[GS_DETAIL_TILES], *detail_next[GS_DETAIL_TILES];
     gs_scene_gl gl;
     gs_camera cam;
+    gs_camera cam_inset; /* desc.inset: the corner view's camera */
     gs_hud *hud;
     gs_vehicle vehicle;
     gs_post post;
@@ -76,6 +85,13 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
     gs_camera_desc cd_cam = desc->camera;
     if (cd_cam.cable_length_m <= 0) cd_cam.cable_length_m = r->vehicle.umbilical.length_m;
     gs_camera_init(&r->cam, &cd_cam, desc->width, desc->height);
+    if (desc->inset) {
+        int ix, iy, iw, ih;
+        inset_rect(r, &ix, &iy, &iw, &ih);
+        gs_camera_desc ci = desc->inset_camera;
+        if (ci.cable_length_m <= 0) ci.cable_length_m = r->vehicle.umbilical.length_m;
+        gs_camera_init(&r->cam_inset, &ci, iw, ih);
+    }
     if (desc->hud >= 0) {
         gs_hud_desc hd = {.width = desc->width,
                           .height = desc->height,
@@ -107,6 +123,8 @@ void gs_renderer_free(gs_renderer *r)
     gs_hud_free(r->hud);
     gs_sea_mesh_free(&r->sea);
     gs_sea_mesh_free(&r->sea_next);
+    gs_sea_detail_free(&r->detail);
+    for (int i = 0; i < GS_DETAIL_TILES; i++) free(r->detail_cur[i]), free(r->detail_next[i]);
     free(r->trail_gl);
     gs_cable_frame_free(&r->cable);
     free(r->line_ned);
@@ -124,6 +142,7 @@ gs_aa_mode gs_renderer_aa(const gs_renderer *r) { return r->post.mode; }
 void gs_renderer_reset(gs_renderer *r)
 {
     gs_camera_reset(&r->cam);
+    gs_camera_reset(&r->cam_inset);
     r->trail_n = 0;
 }
 
@@ -350,8 +369,10 @@ int gs_renderer_set_cable(gs_renderer *r, const gs_cable_frame *c, gs_error *err
 static int update_trail(gs_renderer *r, const gs_sample *s)
 {
     if (r->trail_n > 0 && s->t_s < r->trail_last_t_s) r->trail_n = 0; /* a new sequence */
+    /* called again for the same instant (a top-view inset): no new point */
+    int fresh = r->trail_n == 0 || s->t_s > r->trail_last_t_s;
     r->trail_last_t_s = s->t_s;
-    if (r->trail_n == GS_TRAIL_MAX) {
+    if (fresh && r->trail_n == GS_TRAIL_MAX) {
         /* full: keep every second point, so long runs keep their whole track
          * at half the resolution (deterministic, unlike a ring) */
         for (int i = 0; i < GS_TRAIL_MAX / 2; i++) {
@@ -360,9 +381,11 @@ static int update_trail(gs_renderer *r, const gs_sample *s)
         }
         r->trail_n = GS_TRAIL_MAX / 2;
     }
-    r->trail_ned[r->trail_n][0] = s->sf.north_m;
-    r->trail_ned[r->trail_n][1] = s->sf.east_m;
-    r->trail_n++;
+    if (fresh) {
+        r->trail_ned[r->trail_n][0] = s->sf.north_m;
+        r->trail_ned[r->trail_n][1] = s->sf.east_m;
+        r->trail_n++;
+    }
     const double *eye = r->cam.eye_gl;
     for (int i = 0; i < r->trail_n; i++) {
         double p[3];
@@ -376,6 +399,8 @@ static void *prefetch_main(void *arg)
 {
     gs_renderer *r = arg;
     r->pre_failed = gs_sea_mesh_update(&r->sea_next, r->pre_wf, r->pre_north_m, r->pre_east_m, r->pre_t_s) != 0;
+    if (r->detail_wf == r->pre_wf)
+        for (int i = 0; i < r->detail.ntiles; i++) gs_sea_detail_slopes(&r->detail, i, r->pre_t_s, r->detail_next[i]);
     return NULL;
 }
 
@@ -391,10 +416,38 @@ static int sea_for_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sampl
             gs_sea_mesh tmp = r->sea;
             r->sea = r->sea_next;
             r->sea_next = tmp;
+            for (int i = 0; i < r->detail.ntiles; i++) {
+                float *t = r->detail_cur[i];
+                r->detail_cur[i] = r->detail_next[i];
+                r->detail_next[i] = t;
+            }
             return 0;
         }
     }
+    for (int i = 0; i < r->detail.ntiles; i++) gs_sea_detail_slopes(&r->detail, i, s->t_s, r->detail_cur[i]);
     return gs_sea_mesh_update(&r->sea, wf, s->sf.north_m, s->sf.east_m, s->t_s);
+}
+
+/* The detail layer for this wave field, made once (a new field: remade). */
+static int detail_for_field(gs_renderer *r, const gs_wave_field *wf)
+{
+    if (r->desc.sea_detail < 0 || r->detail_wf == wf) return 0;
+    if (r->pre_running) {
+        pthread_join(r->pre_tid, NULL); /* it may be writing the old tiles */
+        r->pre_running = 0;
+    }
+    gs_sea_detail_free(&r->detail);
+    for (int i = 0; i < GS_DETAIL_TILES; i++) {
+        free(r->detail_cur[i]), free(r->detail_next[i]);
+        r->detail_cur[i] = r->detail_next[i] = NULL;
+    }
+    r->detail_wf = wf;
+    if (gs_sea_detail_make(&r->detail, wf, r->desc.seed, 0) != 0) return -1;
+    for (int i = 0; i < r->detail.ntiles; i++) {
+        size_t bytes = sizeof(float) * 2 * (size_t)r->detail.tile[i].n * (size_t)r->detail.tile[i].n;
+        if (!(r->detail_cur[i] = malloc(bytes)) || !(r->detail_next[i] = malloc(bytes))) return -1;
+    }
+    return 0;
 }
 
 static void start_prefetch(gs_renderer *r, const gs_wave_field *wf, const gs_sample *next)
@@ -405,6 +458,75 @@ static void start_prefetch(gs_renderer *r, const gs_wave_field *wf, const gs_sam
     r->pre_east_m = next->sf.east_m;
     r->pre_failed = 0;
     r->pre_running = pthread_create(&r->pre_tid, NULL, prefetch_main, r) == 0;
+}
+
+/* Everything seen from r->cam, into the bound target's viewport. */
+static int draw_view(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, gs_error *err)
+{
+    gs_scene_gl_upload_sea(&r->gl, &r->sea, r->cam.eye_gl);
+    for (int i = 0; i < r->detail.ntiles; i++)
+        gs_scene_gl_place_detail(&r->gl, i, r->detail.tile[i].length_m, r->cam.eye_gl);
+    gs_draw_item items[32];
+    double sfa[3], sga[3];
+    int n = pose_bodies(r, wf, s, items, sfa, sga);
+    gs_tube tube;
+    if (build_tube(r, s, sfa, sga, &tube, err)) return -1;
+    int trail = r->cam.desc.kind == GS_CAMERA_TOP ? update_trail(r, s) : 0;
+
+    /* WATER_DEEP of shaders/common.glsl (under water: its darker half) */
+    if (r->cam.eye_gl[1] < 0.0)
+        glClearColor(0.012f, 0.078f, 0.12f, 1.0f);
+    else
+        glClearColor(0.02f, 0.13f, 0.20f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gs_scene_gl_draw(&r->gl, &r->cam, items, n, &tube, trail ? r->trail_gl : NULL, trail);
+    return 0;
+}
+
+/* The inset: the second camera's view in the bottom-right corner, drawn
+ * into the same target before the anti-aliasing pass (so it is smoothed
+ * too), with a white frame added after read-back. The inset camera is
+ * swapped in as r->cam for the drawing helpers, which place everything
+ * relative to r->cam's eye. */
+static void inset_rect(const struct gs_renderer *r, int *x, int *y, int *w, int *h)
+{
+    int fw = r->desc.width, fh = r->desc.height, m = fh / 40 > 2 ? fh / 40 : 2;
+    *w = (fw * 3 / 10) & ~1;
+    *h = (*w * fh / fw) & ~1;
+    *x = fw - *w - m;
+    *y = m; /* GL rows are bottom-up: the bottom of the frame */
+}
+
+static int draw_inset(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, gs_error *err)
+{
+    int x, y, w, h;
+    inset_rect(r, &x, &y, &w, &h);
+    gs_camera main_cam = r->cam;
+    r->cam = r->cam_inset;
+    gs_camera_update(&r->cam, s);
+    glViewport(x, y, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    int rc = draw_view(r, wf, s, err);
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, r->desc.width, r->desc.height);
+    r->cam_inset = r->cam;
+    r->cam = main_cam;
+    return rc;
+}
+
+/* A 2 px white frame around the inset (rgba is top row first). */
+static void frame_inset(const gs_renderer *r, uint8_t *rgba)
+{
+    int x, y, w, h, fw = r->desc.width, fh = r->desc.height;
+    inset_rect(r, &x, &y, &w, &h);
+    int top = fh - y - h;
+    for (int yy = top - 2; yy < top + h + 2; yy++)
+        for (int xx = x - 2; xx < x + w + 2; xx++) {
+            if (yy < 0 || yy >= fh || xx < 0 || xx >= fw) continue;
+            if (yy >= top && yy < top + h && xx >= x && xx < x + w) continue;
+            memset(rgba + ((size_t)yy * (size_t)fw + (size_t)xx) * 4, 255, 4);
+        }
 }
 
 int gs_renderer_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sample *s, uint8_t *rgba, gs_error *err)
@@ -419,25 +541,17 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
     if (gs_gl_context_make_current(r->ctx) != 0)
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cannot make the GL context current");
     gs_camera_update(&r->cam, s);
-    if (sea_for_frame(r, wf, s) != 0) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (sea mesh)");
-    gs_scene_gl_upload_sea(&r->gl, &r->sea, r->cam.eye_gl);
-    gs_draw_item items[32];
-    double sfa[3], sga[3];
-    int n = pose_bodies(r, wf, s, items, sfa, sga);
-    gs_tube tube;
-    if (build_tube(r, s, sfa, sga, &tube, err)) return -1;
-    int trail = r->cam.desc.kind == GS_CAMERA_TOP ? update_trail(r, s) : 0;
-
+    if (detail_for_field(r, wf) != 0 || sea_for_frame(r, wf, s) != 0)
+        return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (sea mesh)");
+    for (int i = 0; i < r->detail.ntiles; i++) {
+        const gs_sea_detail_tile *t = &r->detail.tile[i];
+        gs_scene_gl_upload_detail(&r->gl, i, t->n, r->detail_cur[i], t->fade_m);
+    }
     gs_post_begin(&r->post);
-    /* WATER_DEEP of shaders/common.glsl (under water: its darker half) */
-    if (r->cam.eye_gl[1] < 0.0)
-        glClearColor(0.012f, 0.078f, 0.12f, 1.0f);
-    else
-        glClearColor(0.02f, 0.13f, 0.20f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    gs_scene_gl_draw(&r->gl, &r->cam, items, n, &tube, trail ? r->trail_gl : NULL, trail);
+    if (draw_view(r, wf, s, err) != 0 || (r->desc.inset && draw_inset(r, wf, s, err) != 0)) return -1;
     if (next) start_prefetch(r, wf, next);
     if (gs_post_finish(&r->post, rgba, err) != 0) return -1;
+    if (r->desc.inset) frame_inset(r, rgba);
     if (r->hud) {
         /* plan view: metres per pixel on the still-water plane */
         double mpp = 0.0;

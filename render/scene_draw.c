@@ -139,6 +139,7 @@ void gs_scene_gl_free(gs_scene_gl *g)
     glDeleteBuffers(5, bufs);
     GLuint vaos[4] = {g->vao_empty, g->sea_vao, g->tube_vao, g->trail_vao};
     glDeleteVertexArrays(4, vaos);
+    glDeleteTextures(2, g->detail_tex);
     free(g->sea_vertices);
     free(g->tube_vertices);
     memset(g, 0, sizeof *g);
@@ -167,6 +168,50 @@ void gs_scene_gl_upload_sea(gs_scene_gl *g, const gs_sea_mesh *sea, const double
     }
     glBindBuffer(GL_ARRAY_BUFFER, g->sea_vbo);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)g->sea_nodes), v, GL_STREAM_DRAW);
+}
+
+void gs_scene_gl_upload_detail(gs_scene_gl *g, int i, int n, const float *slopes, double fade)
+{
+    if (!g->detail_tex[i]) {
+        glGenTextures(1, &g->detail_tex[i]);
+        glBindTexture(GL_TEXTURE_2D, g->detail_tex[i]);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    }
+    glBindTexture(GL_TEXTURE_2D, g->detail_tex[i]);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, n, n, 0, GL_RG, GL_FLOAT, slopes);
+    /* the mip levels average the ripples away where a pixel covers many */
+    glGenerateMipmap(GL_TEXTURE_2D);
+    g->detail_fade_m[i] = (float)fade;
+    if (g->detail_tiles < i + 1) g->detail_tiles = i + 1;
+}
+
+void gs_scene_gl_place_detail(gs_scene_gl *g, int i, double len, const double eye[3])
+{
+    /* texture (s, t) = (east, north) / L; the camera's position modulo L in
+     * double, so float32 keeps the ripples' position far from the origin */
+    g->detail_len_m[i] = (float)len;
+    g->detail_off_m[i][0] = (float)fmod(eye[0], len);
+    g->detail_off_m[i][1] = (float)fmod(-eye[2], len);
+}
+
+static void set_detail(const gs_scene_gl *g)
+{
+    GLuint p = g->prog_sea;
+    glUniform1i(glGetUniformLocation(p, "u_detail_tiles"), g->detail_tiles);
+    for (int i = 0; i < g->detail_tiles; i++) {
+        glActiveTexture(GL_TEXTURE1 + (GLenum)i);
+        glBindTexture(GL_TEXTURE_2D, g->detail_tex[i]);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(glGetUniformLocation(p, "u_detail0"), 1);
+    glUniform1i(glGetUniformLocation(p, "u_detail1"), 2);
+    glUniform1fv(glGetUniformLocation(p, "u_detail_len"), 2, g->detail_len_m);
+    glUniform1fv(glGetUniformLocation(p, "u_detail_fade"), 2, g->detail_fade_m);
+    glUniform2fv(glGetUniformLocation(p, "u_detail_off"), 2, &g->detail_off_m[0][0]);
 }
 
 static void set_common(const gs_scene_gl *g, GLuint prog, const gs_camera *cam)
@@ -269,6 +314,7 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     set_common(g, g->prog_sea, cam);
+    set_detail(g);
     glBindVertexArray(g->sea_vao);
     glDrawElements(GL_TRIANGLES, g->sea_index_count, GL_UNSIGNED_INT, 0);
     glDisable(GL_BLEND);

@@ -38,6 +38,10 @@ typedef struct gs_scene_gl {
     float *tube_vertices;
     GLuint trail_vao, trail_vbo;
     float sun_dir[3];
+    /* short-wave detail (sea_detail.h): slope textures and where they lie */
+    GLuint detail_tex[2];
+    int detail_tiles; /* 0: none */
+    float detail_len_m[2], detail_fade_m[2], detail_off_m[2][2];
 } gs_scene_gl;
 
 /* A posed model: which mesh, its model matrix (body -> camera-relative
@@ -74,6 +78,10 @@ void gs_scene_gl_free(gs_scene_gl *g);
 void gs_scene_gl_upload_sea(gs_scene_gl *g, const gs_sea_mesh *sea, const double eye_gl[3]);
 /* Room for a tube of n_rings rings (grows the buffers). 0 or -1 with err. */
 int gs_scene_gl_reserve_tube(gs_scene_gl *g, int n_rings, gs_error *err);
+/* Uploads tile i of the detail layer (n x n texels of 2 slopes, once a
+ * frame) and places it for a view (the camera's position modulo L). */
+void gs_scene_gl_upload_detail(gs_scene_gl *g, int i, int n, const float *slopes, double fade_m);
+void gs_scene_gl_place_detail(gs_scene_gl *g, int i, double length_m, const double eye_gl[3]);
 void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *items, int nitems, const gs_tube *tube,
                       const float *trail, int trail_points);
 

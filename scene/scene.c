@@ -63,6 +63,7 @@ static const char *const CAMERAS[] = {"follow", "side", "top", "underwater", "um
 static const char *const BACKENDS[] = {"osmesa", "egl", NULL};
 static const char *const LAYOUTS[] = {"plain", "figure", NULL};
 static const char *const ANTIALIAS[] = {"fxaa", "msaa", "none", NULL};
+static const char *const INSETS[] = {"side", "top", "umbilical", "none", NULL};
 
 /* Every scene key (docs/scenes.md documents each one). Ranges are in file
  * units and are the plausible span, not the sim's hard limits. */
@@ -134,6 +135,10 @@ static const gs_key_spec SCENE_KEYS[] = {
     CHOICE("render.backend", render.backend, BACKENDS),
     CHOICE("render.layout", render.layout, LAYOUTS),
     CHOICE("render.antialias", render.antialias, ANTIALIAS),
+    {"render.sea_detail", GS_KEY_BOOL_TRI, SOFF(render.sea_detail), 0, 0, 0, 0, 0, NULL},
+    STR("render.title", render.title),
+    NUM("render.time_scale", render.time_scale, 0, 1000, OPEN_LO),
+    CHOICE("render.inset", render.inset, INSETS),
     NUM("render.tension_max_n", render.tension_max_n, 0, 1e7, OPEN_LO),
     NUM("render.start_s", render.start_s, 0, 1e6, 0),
     NUM("render.end_s", render.end_s, 0, 1e6, OPEN_LO),
@@ -456,6 +461,9 @@ gs_render_settings gs_render_settings_resolve(const gs_render_settings *r)
     if (!o.backend[0]) snprintf(o.backend, sizeof o.backend, "osmesa");
     if (!o.layout[0]) snprintf(o.layout, sizeof o.layout, "plain");
     if (!o.antialias[0]) snprintf(o.antialias, sizeof o.antialias, "fxaa");
+    if (!o.sea_detail) o.sea_detail = 1;
+    if (!(o.time_scale > 0)) o.time_scale = 1;
+    if (!o.inset[0]) snprintf(o.inset, sizeof o.inset, "none");
     if (!(o.tension_max_n > 0)) o.tension_max_n = 1000;
     return o;
 }

@@ -27,6 +27,10 @@ typedef struct gs_render_settings {
     char backend[16];            /* osmesa | egl; "" -> osmesa */
     char layout[16];             /* plain | figure; "" -> plain */
     char antialias[8];           /* fxaa | msaa | none; "" -> fxaa */
+    int sea_detail;              /* -1 off, 0 default (on), 1 on: short waves from the spectrum's tail */
+    char title[128];             /* title card over the first second; "" -> scene name; "none" -> no card */
+    double time_scale;           /* simulated seconds per video second; 0 -> 1 */
+    char inset[16];              /* second camera in a corner: side | top | umbilical | none; "" -> none */
     double tension_max_n;        /* top of the umbilical's colour bar; 0 -> 1000 N */
     double start_s, end_s;       /* rendered time span; 0/0 -> the whole run */
 } gs_render_settings;

@@ -6,6 +6,25 @@ in vec3 v_rel;
 in vec3 v_normal;
 out vec4 frag;
 
+// short waves from the tail of the spectrum (render/sea_detail.h): slope
+// tiles (d eta/d east, d eta/d north), mip-mapped, faded out with distance
+uniform sampler2D u_detail0, u_detail1;  // (GLSL 3.30: no sampler indexing in loops)
+uniform int u_detail_tiles;
+uniform float u_detail_len[2];
+uniform float u_detail_fade[2];
+uniform vec2 u_detail_off[2];
+
+vec3 with_detail(vec3 n, float dist)
+{
+    // the mesh's slopes, east and north (GL: x east, z south)
+    vec2 s = vec2(-n.x, n.z) / max(n.y, 0.05);
+    vec2 en = vec2(v_rel.x, -v_rel.z);
+    s += exp(-dist / u_detail_fade[0]) * texture(u_detail0, (en + u_detail_off[0]) / u_detail_len[0]).rg;
+    if (u_detail_tiles > 1)
+        s += exp(-dist / u_detail_fade[1]) * texture(u_detail1, (en + u_detail_off[1]) / u_detail_len[1]).rg;
+    return normalize(vec3(-s.x, 1.0, s.y));
+}
+
 vec4 from_above(vec3 n, vec3 v, float dist)
 {
     if (dot(n, v) < 0.02)
@@ -51,8 +70,10 @@ vec4 from_below(vec3 n, vec3 v, float dist)
 
 void main()
 {
-    vec3 n = normalize(v_normal);
     float dist = length(v_rel);
+    vec3 n = normalize(v_normal);
+    if (u_detail_tiles > 0)
+        n = with_detail(n, dist);
     vec3 v = v_rel / max(dist, 1e-6) * -1.0;
     frag = u_under == 1 ? from_below(n, v, dist) : from_above(n, v, dist);
 }

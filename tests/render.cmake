@@ -16,6 +16,7 @@ if(TARGET gs_render)
   gs_add_test(test_render_cable SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cable.c LIBS gs_render)
   set_property(TEST test_render_cable APPEND PROPERTY ENVIRONMENT
                "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_render_lsan.supp")
+  gs_add_test(test_render_detail SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_detail.c LIBS gs_render)
   gs_add_test(test_render_post SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_post.c LIBS gs_render)
   set_property(TEST test_render_post APPEND PROPERTY ENVIRONMENT
                "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_render_lsan.supp")
@@ -26,4 +27,8 @@ if(TARGET gs_render)
               SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
               LIBS gs_render PkgConfig::GS_RENDER_TEST_AV NO_SANITIZE)
   add_dependencies(test_render_cli glidesim)
+  gs_add_test(test_render_video_keys
+              SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_video_keys.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
+              LIBS gs_render NO_SANITIZE)
+  add_dependencies(test_render_video_keys glidesim)
 endif()

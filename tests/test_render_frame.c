@@ -60,7 +60,8 @@ static int teardown(void **state)
 
 static gs_renderer *make_renderer(gs_camera_kind cam, gs_gl_backend backend)
 {
-    gs_render_desc d = {.width = W, .height = H, .backend = backend, .hud = -1};
+    /* seed: the fixture's, which draws the short-wave detail as a run would */
+    gs_render_desc d = {.width = W, .height = H, .backend = backend, .hud = -1, .seed = 5};
     d.camera.kind = cam;
     gs_error err;
     memset(&err, 0, sizeof err);
