@@ -100,6 +100,8 @@ int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, si
     gs_json_value_written(&j);
     gs_json_key(&j, "sg_speed_mean_m_s");
     gs_json_number(&j, m->sg_speed_mean_m_s);
+    gs_json_key(&j, "sg_speed_std_m_s");
+    gs_json_number(&j, m->sg_speed_std_m_s);
     gs_json_key(&j, "sf_speed_mean_m_s");
     gs_json_number(&j, m->sf_speed_mean_m_s);
     gs_json_object_end(&j);

@@ -111,5 +111,6 @@ void gs_metrics_compute(const gs_record *rec, const gs_sim_desc *d, gs_metrics *
     o->hs_realised_m = 4.0 * acc_std(&eta);
     o->hs_target_m = d->sea.hs_m;
     o->sg_speed_mean_m_s = acc_mean(&usg);
+    o->sg_speed_std_m_s = acc_std(&usg);
     o->sf_speed_mean_m_s = acc_mean(&usf);
 }

@@ -38,6 +38,7 @@ typedef struct gs_metrics {
     double hs_realised_m; /* 4 sigma of the elevation at the origin */
     double hs_target_m;
     double sg_speed_mean_m_s; /* mean surge speed over the whole run */
+    double sg_speed_std_m_s;  /* its standard deviation over the output samples */
     double sf_speed_mean_m_s;
 } gs_metrics;
 
