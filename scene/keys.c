@@ -189,6 +189,20 @@ void gs_path_relative_to(const char *base_file, const char *rel, char *out, size
         snprintf(out, size, "%.*s/%s", (int)(slash - base_file), base_file, rel);
 }
 
+void gs_path_stem(const char *path, char *out, size_t size)
+{
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    size_t len = strlen(base);
+    if (len > 5 && !strcmp(base + len - 5, ".yaml"))
+        len -= 5;
+    else if (len > 4 && !strcmp(base + len - 4, ".yml"))
+        len -= 4;
+    if (len >= size) len = size - 1;
+    memcpy(out, base, len);
+    out[len] = '\0';
+}
+
 /* [[t_s, rudder_deg], ...], times increasing, into a gs_control_desc. */
 static int parse_schedule(const gs_ynode *n, const char *key, gs_control_desc *c, gs_error *err)
 {

@@ -73,6 +73,9 @@ int gs_key_error(gs_error *err, const gs_ynode *n, const char *key, const char *
 /* "dir/of/base_file/" + rel unless rel is absolute or base is "--set". */
 void gs_path_relative_to(const char *base_file, const char *rel, char *out, size_t size);
 
+/* A file's name without its folder and .yaml / .yml: a scene's or sweep's name. */
+void gs_path_stem(const char *path, char *out, size_t size);
+
 /* Names every valid choice "a|b|c" into buf. */
 void gs_choices_list(const char *const *choices, char *buf, size_t size);
 

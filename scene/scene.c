@@ -186,21 +186,6 @@ static int apply_sets(gs_ynode *root, const char *const *sets, int nsets, gs_err
     return 0;
 }
 
-/* The scene's name: file name without directory and .yaml / .yml. */
-static void scene_name(const char *path, char *out, size_t size)
-{
-    const char *slash = strrchr(path, '/');
-    const char *base = slash ? slash + 1 : path;
-    size_t len = strlen(base);
-    if (len > 5 && !strcmp(base + len - 5, ".yaml"))
-        len -= 5;
-    else if (len > 4 && !strcmp(base + len - 4, ".yml"))
-        len -= 4;
-    if (len >= size) len = size - 1;
-    memcpy(out, base, len);
-    out[len] = '\0';
-}
-
 /* Of two given keys, the one written last: --set values (line 0) come
  * after the whole file. Conflicts are reported there. */
 static int is_later(const gs_ynode *a, const gs_ynode *b)
@@ -419,7 +404,7 @@ int gs_scene_load(gs_scene *sc, const char *path, const char *const *sets, int n
 {
     memset(sc, 0, sizeof *sc);
     snprintf(sc->path, sizeof sc->path, "%s", path);
-    scene_name(path, sc->name, sizeof sc->name);
+    gs_path_stem(path, sc->name, sizeof sc->name);
     sc->sim.seed = 1;
     gs_ynode *root = gs_ytree_load_file(path, err);
     if (!root) return -1;
