@@ -13,7 +13,7 @@ target_include_directories(gs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # umbilical.nc (output_netcdf.c, cable_load.c): netCDF-C, in the front end
 # because run writes the file
 pkg_check_modules(GS_NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
-target_link_libraries(gs_app PUBLIC gs_scene gs_analysis gs_sim PkgConfig::GS_NETCDF ${CMAKE_DL_LIBS})
+target_link_libraries(gs_app PUBLIC gs_sweep gs_scene gs_analysis gs_sim PkgConfig::GS_NETCDF ${CMAKE_DL_LIBS})
 if(TARGET gs_imgcheck)
   target_link_libraries(gs_app PUBLIC gs_imgcheck)
 endif()

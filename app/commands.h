@@ -20,5 +20,6 @@ int gs_cmd_golden(int argc, char **argv);    /* app/cmd_golden.c */
 int gs_cmd_validate(int argc, char **argv);  /* app/cmd_validate.c */
 int gs_cmd_keys(int argc, char **argv);      /* app/cmd_keys.c */
 int gs_cmd_umbilical(int argc, char **argv); /* app/cmd_umbilical.c */
+int gs_cmd_sweep(int argc, char **argv);     /* app/cmd_sweep.c */
 
 #endif

@@ -9,6 +9,7 @@
 
 static const gs_command COMMANDS[] = {
     {"run", "simulate a scene and write timeseries.csv and summary.json", gs_cmd_run},
+    {"sweep", "run the cases of a sweep file (axes, seeds, sea-state scatter) and merge results.csv", gs_cmd_sweep},
     {"render", "simulate a scene and render it headlessly to MP4 and PNG frames", NULL},
     {"plot", "draw a journal-style figure (PNG/SVG/PDF) from run folders", NULL},
     {"report", "run the paper's scenes and write every figure and index.html", NULL},

@@ -20,7 +20,7 @@ function(gs_add_test name)
 endfunction()
 
 # GLIDESIM_TEST_AREAS restricts the areas (handy while another area is mid-change).
-set(GLIDESIM_TEST_AREAS "sim;analysis;scene;app;umbilical;render;plot;imgcheck;validation" CACHE STRING "test areas to build")
+set(GLIDESIM_TEST_AREAS "sim;analysis;scene;sweep;app;umbilical;render;plot;imgcheck;validation" CACHE STRING "test areas to build")
 foreach(area ${GLIDESIM_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)

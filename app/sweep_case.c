@@ -1,0 +1,131 @@
+/* sweep_case: one case of a sweep run into its own folder. The case is run
+ * in a private staging folder beside the final one, DIR/cases/.<id>.tmp-PID,
+ * with exactly the files `glidesim run` leaves (timeseries.csv and
+ * summary.json, or timeseries.partial.csv when it diverged) plus case.json
+ * (status, message, wall time); only then is the folder renamed to
+ * DIR/cases/<id>. So a case folder exists only for a finished case, and a
+ * killed sweep leaves nothing that looks finished. */
+#define _POSIX_C_SOURCE 200809L
+#include "sweep_case.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "../scene/json_write.h"
+#include "../sim/metrics.h"
+#include "atomic_file.h"
+#include "run_outputs.h"
+#include "sweep_dir.h"
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int gs_sweep_case_write_record(const char *folder, const gs_sweep_case *k, int ok, const char *message, double wall_s,
+                               gs_error *err)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/case.json", folder);
+    gs_atomic_file af;
+    if (gs_atomic_open(&af, path, err)) return -1;
+    char host[64] = "";
+    gethostname(host, sizeof host - 1);
+    gs_json j;
+    gs_json_init(&j, af.f, 0);
+    gs_json_object_begin(&j);
+    gs_json_key(&j, "case_id");
+    gs_json_string(&j, k->id);
+    gs_json_key(&j, "status");
+    gs_json_string(&j, ok ? "ok" : "failed");
+    gs_json_key(&j, "message");
+    if (message)
+        gs_json_string(&j, message);
+    else
+        gs_json_null(&j);
+    gs_json_key(&j, "seed");
+    gs_json_uint64(&j, k->seed);
+    gs_json_key(&j, "overrides");
+    gs_json_array_begin(&j);
+    for (int i = 0; i < k->nsets; i++) gs_json_string(&j, k->sets[i]);
+    gs_json_array_end(&j);
+    /* run-to-run: read only into timing.csv, never into results.csv */
+    gs_json_key(&j, "wall_s");
+    gs_json_number(&j, wall_s);
+    gs_json_key(&j, "host");
+    gs_json_string(&j, host);
+    gs_json_object_end(&j);
+    fputc('\n', af.f);
+    if (gs_atomic_commit(&af, err)) {
+        gs_atomic_abort(&af);
+        return -1;
+    }
+    return 0;
+}
+
+/* Simulates the case into folder; *message gets the reason it failed. */
+static int simulate(const char *base_scene, const gs_sweep_case *k, const char *folder, char *message, size_t size)
+{
+    gs_error err;
+    memset(&err, 0, sizeof err);
+    gs_scene sc;
+    if (gs_scene_load(&sc, base_scene, (const char *const *)k->sets, k->nsets, &err)) {
+        gs_error_format(&err, message, (int)size);
+        return -1;
+    }
+    gs_sim *sim = gs_sim_make(&sc.sim, &err);
+    if (!sim) {
+        gs_error_format(&err, message, (int)size);
+        gs_scene_free(&sc);
+        return -1;
+    }
+    gs_record rec;
+    gs_record_init(&rec);
+    int rc = 0;
+    if (gs_sim_run(sim, &rec, NULL, NULL, &err)) {
+        gs_error_format(&err, message, (int)size);
+        gs_run_outputs_write_partial(folder, &rec, 1);
+        rc = -1;
+    } else {
+        gs_metrics m;
+        gs_metrics_compute(&rec, gs_sim_get_desc(sim), &m);
+        if (gs_run_outputs_write(folder, &sc, &rec, &m, &err)) {
+            gs_error_format(&err, message, (int)size);
+            rc = -2; /* could not write: not the case's fault */
+        }
+    }
+    gs_record_free(&rec);
+    gs_sim_free(sim);
+    gs_scene_free(&sc);
+    return rc;
+}
+
+int gs_sweep_case_run(const char *dir, const char *base_scene, const gs_sweep_case *k, gs_error *err)
+{
+    char staging[1200], final[1200];
+    snprintf(staging, sizeof staging, "%s/cases/.%s.tmp-%ld", dir, k->id, (long)getpid());
+    snprintf(final, sizeof final, "%s/cases/%s", dir, k->id);
+    gs_sweep_remove_tree(staging);
+    if (mkdir(staging, 0777))
+        return gs_error_set(err, GS_ERR_IO, staging, 0, NULL, "cannot make the case folder: %s", strerror(errno));
+    double t0 = now_s();
+    char message[1200] = "";
+    int rc = simulate(base_scene, k, staging, message, sizeof message);
+    if (rc == -2) {
+        gs_sweep_remove_tree(staging);
+        return gs_error_set(err, GS_ERR_IO, staging, 0, NULL, "%s", message);
+    }
+    if (gs_sweep_case_write_record(staging, k, rc == 0, rc ? message : NULL, now_s() - t0, err) ||
+        gs_sweep_dir_install(staging, final, err)) {
+        gs_sweep_remove_tree(staging);
+        return -1;
+    }
+    return rc == 0 ? 0 : 1;
+}

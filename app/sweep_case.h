@@ -1,0 +1,19 @@
+/* sweep_case: running one sweep case into DIR/cases/<id>/, whole or not at
+ * all (see sweep_case.c). */
+#ifndef GS_SWEEP_CASE_H
+#define GS_SWEEP_CASE_H
+
+#include "../scene/scene.h"
+#include "../sweep/sweep.h"
+
+/* Runs case k of a sweep whose base scene is base_scene. Returns 0 (the
+ * case ran), 1 (the case failed: diverged or bad value; its folder records
+ * why) or -1 with err (the folder could not be written; nothing left). */
+int gs_sweep_case_run(const char *dir, const char *base_scene, const gs_sweep_case *k, gs_error *err);
+
+/* folder/case.json: id, status, message (NULL for ok), seed, overrides,
+ * wall time and host. */
+int gs_sweep_case_write_record(const char *folder, const gs_sweep_case *k, int ok, const char *message, double wall_s,
+                               gs_error *err);
+
+#endif

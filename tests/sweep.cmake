@@ -1,0 +1,6 @@
+# Tests of sweeps (sweep/ and `glidesim sweep`): the reader and expansion as
+# units, the command as a subprocess on tiny sweeps, and a real one-node
+# Slurm cluster running the shipped sbatch script.
+gs_add_test(test_sweep_file SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_file.c LIBS gs_sweep gs_scene gs_sim)
+gs_add_test(test_cli_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_sweep.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
+add_dependencies(test_cli_sweep glidesim)

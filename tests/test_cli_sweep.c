@@ -1,0 +1,263 @@
+/* test_cli_sweep: `glidesim sweep` as a user runs it, on a tiny sweep (8
+ * cases of a few simulated seconds). results.csv is byte-identical with -j1,
+ * -j2 and four shards merged; a sweep interrupted by SIGINT or killed by
+ * SIGKILL and run again gives the same table and leaves the cases that had
+ * finished untouched (their file times); a diverging case is recorded with
+ * its message while the rest finish, and the exit status says so; bad sweep
+ * files exit 2 naming file:line:key and write nothing. */
+#define _POSIX_C_SOURCE 200809L
+#include <setjmp.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+#include <cmocka.h>
+
+#include "cli_test_util.h"
+
+#define TINY   "tests/data/sweep_tiny.yaml"
+#define N_TINY 8
+
+static char *read_in(const char *dir, const char *name)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    char *s = cli_read_file(path, NULL);
+    if (!s) fail_msg("cannot read %s", path);
+    return s;
+}
+
+static void run_expect(const char *const *args, int status)
+{
+    cli_result r = cli_run(NULL, args);
+    cli_expect_status(&r, status);
+    cli_result_free(&r);
+}
+
+/* The reference: the whole tiny sweep on one process. */
+static char *reference_results(void)
+{
+    static char dir[1024];
+    cli_fresh_dir("sweep_ref", dir, sizeof dir);
+    const char *args[] = {"sweep", TINY, "-o", dir, "-j", "1", "-q", NULL};
+    run_expect(args, 0);
+    return read_in(dir, "results.csv");
+}
+
+static void test_jobs_and_shards_identical(void **state)
+{
+    (void)state;
+    char *ref = reference_results();
+    /* the fixed columns, in order */
+    const char *head = "case_id,control.rudder_deg,seed,status,hs_realised_m,sg_speed_mean_m_s,";
+    assert_true(!strncmp(ref, head, strlen(head)));
+    assert_non_null(strstr(ref, ",slack_fraction,"));
+    assert_non_null(strstr(ref, ",tension_max_n,"));
+    int rows = 0;
+    for (const char *p = ref; *p; p++) rows += *p == '\n';
+    assert_int_equal(rows, N_TINY + 1);
+
+    char dir[1024];
+    cli_fresh_dir("sweep_j2", dir, sizeof dir);
+    const char *j2[] = {"sweep", TINY, "-o", dir, "-j", "2", "-q", NULL};
+    run_expect(j2, 0);
+    char *got = read_in(dir, "results.csv");
+    assert_string_equal(got, ref);
+    free(got);
+
+    cli_fresh_dir("sweep_shards", dir, sizeof dir);
+    static const char *const SHARDS[] = {"3/4", "1/4", "4/4", "2/4"};
+    for (int k = 0; k < 4; k++) {
+        const char *args[] = {"sweep", TINY, "-o", dir, "--shard", SHARDS[k], "-j", "1", "-q", NULL};
+        run_expect(args, 0);
+        char path[1200];
+        snprintf(path, sizeof path, "%s/results.csv", dir);
+        assert_int_equal(cli_path_exists(path), k == 3); /* written once the last shard is done */
+    }
+    char results[1200];
+    snprintf(results, sizeof results, "%s/results.csv", dir);
+    unlink(results);
+    const char *merge[] = {"sweep", "merge", dir, "-q", NULL};
+    run_expect(merge, 0);
+    got = read_in(dir, "results.csv");
+    assert_string_equal(got, ref);
+    free(got);
+    free(ref);
+}
+
+static double mtime_of(const char *path)
+{
+    struct stat st;
+    if (stat(path, &st)) return -1;
+    return (double)st.st_mtim.tv_sec + 1e-9 * (double)st.st_mtim.tv_nsec;
+}
+
+static int finished_cases(const char *dir, double *mtimes)
+{
+    int n = 0;
+    for (int i = 0; i < N_TINY; i++) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/cases/%04d/summary.json", dir, i);
+        mtimes[i] = mtime_of(path);
+        n += mtimes[i] >= 0;
+    }
+    return n;
+}
+
+static void sleep_ms(int ms)
+{
+    struct timespec ts = {ms / 1000, (long)(ms % 1000) * 1000000L};
+    nanosleep(&ts, NULL);
+}
+
+/* Starts the slow variant of the tiny sweep, waits for some cases to
+ * finish, sends sig, then runs it again to completion. */
+static void interrupt_and_resume(int sig, const char *name)
+{
+    static char *ref; /* one reference for both signals */
+    if (!ref) {
+        char dir[1024];
+        cli_fresh_dir("sweep_slow_ref", dir, sizeof dir);
+        const char *args[] = {"sweep", "tests/data/sweep_slow.yaml", "-o", dir, "-j", "2", "-q", NULL};
+        run_expect(args, 0);
+        ref = read_in(dir, "results.csv");
+    }
+    char dir[1024];
+    cli_fresh_dir(name, dir, sizeof dir);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        const char *exe = getenv("GLIDESIM");
+        execl(exe, exe, "sweep", "tests/data/sweep_slow.yaml", "-o", dir, "-j", "2", "-q", (char *)NULL);
+        _exit(127);
+    }
+    double mt[N_TINY];
+    int waited = 0;
+    while (finished_cases(dir, mt) < 2 && waited < 60000) {
+        sleep_ms(20);
+        waited += 20;
+    }
+    assert_true(finished_cases(dir, mt) < N_TINY); /* still in the middle */
+    kill(pid, sig);
+    int status;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    if (sig == SIGINT) {
+        assert_true(WIFEXITED(status));
+        assert_int_equal(WEXITSTATUS(status), 130);
+    } else {
+        assert_true(WIFSIGNALED(status));
+    }
+    sleep_ms(200); /* the killed sweep's case processes die with it */
+    char path[1200];
+    snprintf(path, sizeof path, "%s/results.csv", dir);
+    assert_false(cli_path_exists(path)); /* nothing that looks complete */
+    int done = finished_cases(dir, mt);
+    assert_true(done >= 2 && done < N_TINY);
+
+    const char *args[] = {"sweep", "tests/data/sweep_slow.yaml", "-o", dir, "-j", "2", "-q", NULL};
+    run_expect(args, 0);
+    char *got = read_in(dir, "results.csv");
+    assert_string_equal(got, ref);
+    double after[N_TINY];
+    assert_int_equal(finished_cases(dir, after), N_TINY);
+    for (int i = 0; i < N_TINY; i++)
+        if (mt[i] >= 0) assert_true(after[i] == mt[i]); /* not redone */
+    /* no staging folders left */
+    snprintf(path, sizeof path, "%s/cases", dir);
+    assert_int_equal(cli_dir_count(path), N_TINY);
+    free(got);
+}
+
+static void test_sigint_then_resume(void **state)
+{
+    (void)state;
+    interrupt_and_resume(SIGINT, "sweep_sigint");
+}
+
+static void test_sigkill_then_resume(void **state)
+{
+    (void)state;
+    interrupt_and_resume(SIGKILL, "sweep_sigkill");
+}
+
+static void test_failing_case_recorded(void **state)
+{
+    (void)state;
+    char dir[1024];
+    cli_fresh_dir("sweep_fail", dir, sizeof dir);
+    const char *args[] = {"sweep", "tests/data/sweep_diverges.yaml", "-o", dir, "-j", "2", NULL};
+    cli_result r = cli_run(NULL, args);
+    cli_expect_status(&r, 1);
+    assert_non_null(strstr(r.err, "case 0001 failed"));
+    assert_non_null(strstr(r.err, "diverged"));
+    cli_result_free(&r);
+    char *res = read_in(dir, "results.csv");
+    /* the cases either side ran; the failing one has its message */
+    assert_non_null(strstr(res, "\n0000,1.25,0.84,"));
+    assert_non_null(strstr(res, "\n0002,0.5,1,"));
+    const char *row = strstr(res, "\n0001,20,3,");
+    assert_non_null(row);
+    assert_non_null(strstr(row, ",failed,"));
+    assert_non_null(strstr(row, "diverged at t = "));
+    int ok = 0;
+    for (const char *p = res; (p = strstr(p, ",ok,")); p++) ok++;
+    assert_int_equal(ok, 2);
+    char path[1200];
+    snprintf(path, sizeof path, "%s/cases/0001/timeseries.partial.csv", dir);
+    assert_true(cli_path_exists(path));
+    free(res);
+}
+
+#define BASE "base: " GLIDESIM_SOURCE_DIR "/scenes/sweeps/base_B_straight.yaml\n"
+
+static void test_bad_sweep_files(void **state)
+{
+    (void)state;
+    static const char *const FILES[][2] = {
+        {BASE "axes:\n  - key: sea.hs_mm\n    values: [1]\n", ":4: sea.hs_mm: unknown key"},
+        {BASE "axes:\n  - key: sea.hs_m\n    values: []\n", ":4: sea.hs_m: an empty axis"},
+        {BASE "scatter:\n  bins:\n"
+              "    - {hs_m: [0, 1], period_s: [2, 4], weight: 40}\n",
+         ":3: scatter.bins: the weights sum to 40"},
+        {BASE "scatter:\n  bins:\n"
+              "    - {hs_m: [0, 1], period_s: [2, 4], weight: 0.5}\n"
+              "    - {hs_m: [0, 1], period_s: [2, 4], weight: 0.5}\n",
+         ":5: scatter.bins: this bin overlaps (or repeats)"},
+    };
+    char dir[1024];
+    cli_fresh_dir("sweep_bad", dir, sizeof dir);
+    for (size_t i = 0; i < sizeof FILES / sizeof FILES[0]; i++) {
+        char file[1200], out[1200];
+        snprintf(file, sizeof file, "%s/bad%zu.yaml", dir, i);
+        snprintf(out, sizeof out, "%s/out%zu", dir, i);
+        FILE *f = fopen(file, "w");
+        assert_non_null(f);
+        fputs(FILES[i][0], f);
+        fclose(f);
+        const char *args[] = {"sweep", file, "-o", out, NULL};
+        cli_result r = cli_run(NULL, args);
+        cli_expect_status(&r, 2);
+        char want[1400];
+        snprintf(want, sizeof want, "%s%s", file, FILES[i][1]);
+        if (!strstr(r.err, want)) fail_msg("expected '%s' in: %s", want, r.err);
+        cli_result_free(&r);
+        assert_false(cli_path_exists(out)); /* nothing written */
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_jobs_and_shards_identical), cmocka_unit_test(test_sigint_then_resume),
+        cmocka_unit_test(test_sigkill_then_resume),       cmocka_unit_test(test_failing_case_recorded),
+        cmocka_unit_test(test_bad_sweep_files),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
