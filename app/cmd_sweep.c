@@ -23,6 +23,7 @@
 #include "../sweep/sweep_results.h"
 #include "atomic_file.h"
 #include "cli_common.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "progress.h"
 #include "sweep_case.h"
@@ -52,16 +53,13 @@ static const char USAGE[] = "usage: glidesim sweep SWEEP.yaml [-o DIR] [-j N] [-
                             "job). results.csv is byte-identical however the cases were run.\n\n"
                             "exit status: 0 all cases ran, 1 some case failed (each is in results.csv with its\n"
                             "message) or could not be written, 2 bad input (sweep file, a case's scene,\n"
-                            "command line), 130 interrupted (run again to continue)\n";
+                            "command line), 130/143 interrupted by SIGINT/SIGTERM (run again to\n"
+                            "continue)\n";
 
 typedef struct sweep_opts {
     const char *sweep_path, *out_dir;
     int jobs, shard_k, shard_n, retry_failed, quiet, merge;
 } sweep_opts;
-
-static volatile sig_atomic_t g_interrupted; /* set by the signal handler only */
-
-static void on_signal(int sig) { g_interrupted = sig; }
 
 static int usage_error(const char *what, const char *arg)
 {
@@ -155,20 +153,6 @@ static int parse_args(int argc, char **argv, sweep_opts *o)
 }
 
 static int in_shard(const sweep_opts *o, int index) { return o->shard_n == 0 || index % o->shard_n == o->shard_k - 1; }
-
-typedef struct shard_ids {
-    const sweep_opts *o;
-    const gs_sweep_cases *c;
-} shard_ids;
-
-static int id_is_mine(const char *id, void *user)
-{
-    const shard_ids *s = user;
-    char *end;
-    long i = strtol(id, &end, 10);
-    if (*end || i < 0 || i >= s->c->n) return 0;
-    return in_shard(s->o, (int)i);
-}
 
 static int is_finished(const char *dir, const gs_sweep_case *k, int retry_failed)
 {
@@ -287,25 +271,19 @@ static int spawn(scheduler *s, int slot)
 
 /* A case process that died without recording its case (a crash, an
  * out-of-memory kill): the sweep records it, so it is not silently redone
- * forever. Its staging folder goes. */
+ * forever. */
 static void record_crash(scheduler *s, int ci, int status)
 {
-    const gs_sweep_case *k = &s->c->cases[ci];
-    char msg[200], final[1200];
+    char msg[200];
     if (WIFSIGNALED(status))
         snprintf(msg, sizeof msg, "the case's process was ended by signal %d (%s)", WTERMSIG(status),
                  strsignal(WTERMSIG(status)));
     else
         snprintf(msg, sizeof msg, "the case's process exited with status %d without recording the case",
                  WEXITSTATUS(status));
-    snprintf(final, sizeof final, "%s/cases/%s", s->dir, k->id);
-    char crash_dir[1200];
-    snprintf(crash_dir, sizeof crash_dir, "%s/cases/.%s.tmp-crash", s->dir, k->id);
-    gs_sweep_remove_tree(crash_dir);
     gs_error err;
-    if (mkdir(crash_dir, 0777) || gs_sweep_case_write_record(crash_dir, k, 0, msg, NAN, &err) ||
-        gs_sweep_dir_install(crash_dir, final, &err))
-        gs_sweep_remove_tree(crash_dir);
+    memset(&err, 0, sizeof err);
+    if (gs_sweep_case_record_crash(s->dir, &s->c->cases[ci], msg, &err)) gs_cli_print_error(&err);
 }
 
 static void reap(scheduler *s, pid_t pid, int status)
@@ -317,11 +295,7 @@ static void reap(scheduler *s, pid_t pid, int status)
     int ci = s->slot_case[slot];
     s->pids[slot] = 0;
     s->running--;
-    if (g_interrupted) return; /* interrupted: neither done nor failed */
-    /* remove the staging folder of a child that died mid-case */
-    char staging[1200];
-    snprintf(staging, sizeof staging, "%s/cases/.%s.tmp-%ld", s->dir, s->c->cases[ci].id, (long)pid);
-    gs_sweep_remove_tree(staging);
+    if (gs_interrupted()) return; /* interrupted: neither done nor failed */
     s->done++;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 1) {
@@ -337,6 +311,8 @@ static void reap(scheduler *s, pid_t pid, int status)
     s->failed++;
 }
 
+/* Stops the running cases; each leaves its staging folder, which the next
+ * run of that case removes (run_dir). */
 static void stop_children(scheduler *s)
 {
     for (int i = 0; i < s->o->jobs; i++)
@@ -346,50 +322,46 @@ static void stop_children(scheduler *s)
         pid_t pid = waitpid(-1, &status, 0);
         if (pid < 0 && errno == EINTR) continue;
         if (pid < 0) break;
-        int ci = -1;
-        for (int i = 0; i < s->o->jobs; i++)
-            if (s->pids[i] == pid) ci = s->slot_case[i];
         reap(s, pid, status);
-        if (ci >= 0) {
-            char staging[1200];
-            snprintf(staging, sizeof staging, "%s/cases/.%s.tmp-%ld", s->dir, s->c->cases[ci].id, (long)pid);
-            gs_sweep_remove_tree(staging);
-        }
     }
+}
+
+static void sleep_s(double s)
+{
+    struct timespec ts = {(time_t)s, (long)((s - (double)(time_t)s) * 1e9)};
+    nanosleep(&ts, NULL); /* a signal ends it early */
 }
 
 static int run_cases(scheduler *s)
 {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal; /* no SA_RESTART: waitpid returns on a signal */
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
+    gs_interrupt_install();
     s->t0 = now_s();
     s->tty = isatty(2);
-    while ((s->next < s->ntodo || s->running > 0) && !g_interrupted) {
-        for (int slot = 0; slot < s->o->jobs && s->next < s->ntodo && !g_interrupted; slot++)
+    while ((s->next < s->ntodo || s->running > 0) && !gs_interrupted()) {
+        for (int slot = 0; slot < s->o->jobs && s->next < s->ntodo && !gs_interrupted(); slot++)
             if (s->pids[slot] == 0 && spawn(s, slot)) {
                 fprintf(stderr, "glidesim: cannot start a case process: %s\n", strerror(errno));
-                g_interrupted = SIGTERM;
+                return 1;
             }
         if (s->running == 0) break;
         int status;
-        pid_t pid = waitpid(-1, &status, 0);
-        if (pid < 0) continue; /* EINTR: the loop checks g_interrupted */
-        reap(s, pid, status);
-        progress(s, 0);
+        pid_t pid = waitpid(-1, &status, WNOHANG);
+        if (pid > 0) {
+            reap(s, pid, status);
+            progress(s, 0);
+        } else {
+            /* polled: the interrupt handler restarts system calls, a sleep it ends */
+            sleep_s(0.02);
+        }
     }
-    if (g_interrupted) {
+    if (gs_interrupted()) {
         stop_children(s);
         if (!s->o->quiet)
             fprintf(stderr,
-                    "\nglidesim: sweep interrupted: %d cases finished this time; run the same command "
+                    "\nglidesim: sweep stopped by %s: %d cases finished this time; run the same command "
                     "again to continue (finished cases are kept)\n",
-                    s->done);
-        return 130;
+                    gs_interrupt_name(), s->done);
+        return gs_interrupt_exit_status();
     }
     progress(s, 1);
     return 0;
@@ -541,8 +513,6 @@ static int cmd_run(const sweep_opts *o)
         rc = gs_cli_exit_status(&err);
     }
     if (rc) goto out;
-    shard_ids ids = {o, &c};
-    gs_sweep_remove_stale(dir, id_is_mine, &ids);
 
     scheduler s;
     memset(&s, 0, sizeof s);

@@ -40,6 +40,7 @@ static const char *const RESERVED[] = {
     "index.html",
     "figures",
     "runs",
+    "case.json", /* a sweep case's status (app/sweep_case.c) */
     LOCK_NAME,
     NULL,
 };

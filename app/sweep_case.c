@@ -1,18 +1,16 @@
-/* sweep_case: one case of a sweep run into its own folder. The case is run
- * in a private staging folder beside the final one, DIR/cases/.<id>.tmp-PID,
- * with exactly the files `glidesim run` leaves (timeseries.csv and
- * summary.json, or timeseries.partial.csv when it diverged) plus case.json
- * (status, message, wall time); only then is the folder renamed to
- * DIR/cases/<id>. So a case folder exists only for a finished case, and a
- * killed sweep leaves nothing that looks finished. */
+/* sweep_case: one case of a sweep run into its own run folder,
+ * DIR/cases/<id>, through run_dir (locked, written into a private staging
+ * folder, swapped in whole): exactly the files `glidesim run` leaves
+ * (timeseries.csv and summary.json, or timeseries.partial.csv when it
+ * diverged) plus case.json (status, message, wall time). case.json marks a
+ * finished case; a killed case leaves none, so it is run again. */
 #define _POSIX_C_SOURCE 200809L
 #include "sweep_case.h"
 
-#include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -20,7 +18,6 @@
 #include "../sim/metrics.h"
 #include "atomic_file.h"
 #include "run_outputs.h"
-#include "sweep_dir.h"
 
 static double now_s(void)
 {
@@ -29,13 +26,13 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-int gs_sweep_case_write_record(const char *folder, const gs_sweep_case *k, int ok, const char *message, double wall_s,
-                               gs_error *err)
+/* case.json in rd's staging folder. */
+static int write_record(const gs_run_dir *rd, const gs_sweep_case *k, int ok, const char *message, double wall_s,
+                        gs_error *err)
 {
-    char path[1200];
-    snprintf(path, sizeof path, "%s/case.json", folder);
+    char path[1400];
     gs_atomic_file af;
-    if (gs_atomic_open(&af, path, err)) return -1;
+    if (gs_atomic_open(&af, gs_run_dir_path(rd, "case.json", path, sizeof path), err)) return -1;
     char host[64] = "";
     gethostname(host, sizeof host - 1);
     gs_json j;
@@ -70,8 +67,9 @@ int gs_sweep_case_write_record(const char *folder, const gs_sweep_case *k, int o
     return 0;
 }
 
-/* Simulates the case into folder; *message gets the reason it failed. */
-static int simulate(const char *base_scene, const gs_sweep_case *k, const char *folder, char *message, size_t size)
+/* Simulates the case into the run folder rd; *message gets the reason it
+ * failed. -1 the case failed, -2 its outputs could not be written. */
+static int simulate(const char *base_scene, const gs_sweep_case *k, const gs_run_dir *rd, char *message, size_t size)
 {
     gs_error err;
     memset(&err, 0, sizeof err);
@@ -91,12 +89,12 @@ static int simulate(const char *base_scene, const gs_sweep_case *k, const char *
     int rc = 0;
     if (gs_sim_run(sim, &rec, NULL, NULL, &err)) {
         gs_error_format(&err, message, (int)size);
-        gs_run_outputs_write_partial(folder, &rec, 1);
+        gs_run_outputs_write_partial(rd, &rec, 1);
         rc = -1;
     } else {
         gs_metrics m;
         gs_metrics_compute(&rec, gs_sim_get_desc(sim), &m);
-        if (gs_run_outputs_write(folder, &sc, &rec, &m, &err)) {
+        if (gs_run_outputs_write(rd, &sc, &rec, &m, &err)) {
             gs_error_format(&err, message, (int)size);
             rc = -2; /* could not write: not the case's fault */
         }
@@ -109,23 +107,33 @@ static int simulate(const char *base_scene, const gs_sweep_case *k, const char *
 
 int gs_sweep_case_run(const char *dir, const char *base_scene, const gs_sweep_case *k, gs_error *err)
 {
-    char staging[1200], final[1200];
-    snprintf(staging, sizeof staging, "%s/cases/.%s.tmp-%ld", dir, k->id, (long)getpid());
+    char final[1200];
     snprintf(final, sizeof final, "%s/cases/%s", dir, k->id);
-    gs_sweep_remove_tree(staging);
-    if (mkdir(staging, 0777))
-        return gs_error_set(err, GS_ERR_IO, staging, 0, NULL, "cannot make the case folder: %s", strerror(errno));
+    gs_run_dir *rd = gs_run_dir_open(final, "sweep", err);
+    if (!rd) return -1;
     double t0 = now_s();
     char message[1200] = "";
-    int rc = simulate(base_scene, k, staging, message, sizeof message);
+    int rc = simulate(base_scene, k, rd, message, sizeof message);
     if (rc == -2) {
-        gs_sweep_remove_tree(staging);
-        return gs_error_set(err, GS_ERR_IO, staging, 0, NULL, "%s", message);
+        gs_run_dir_abort(rd);
+        return gs_error_set(err, GS_ERR_IO, final, 0, NULL, "%s", message);
     }
-    if (gs_sweep_case_write_record(staging, k, rc == 0, rc ? message : NULL, now_s() - t0, err) ||
-        gs_sweep_dir_install(staging, final, err)) {
-        gs_sweep_remove_tree(staging);
+    if (write_record(rd, k, rc == 0, rc ? message : NULL, now_s() - t0, err) || gs_run_dir_commit(rd, err)) {
+        gs_run_dir_abort(rd);
         return -1;
     }
     return rc == 0 ? 0 : 1;
+}
+
+int gs_sweep_case_record_crash(const char *dir, const gs_sweep_case *k, const char *message, gs_error *err)
+{
+    char final[1200];
+    snprintf(final, sizeof final, "%s/cases/%s", dir, k->id);
+    gs_run_dir *rd = gs_run_dir_open(final, "sweep", err);
+    if (!rd) return -1;
+    if (write_record(rd, k, 0, message, NAN, err) || gs_run_dir_commit(rd, err)) {
+        gs_run_dir_abort(rd);
+        return -1;
+    }
+    return 0;
 }
