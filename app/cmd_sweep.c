@@ -29,36 +29,39 @@
 #include "sweep_case.h"
 #include "sweep_dir.h"
 
-static const char USAGE[] = "usage: glidesim sweep SWEEP.yaml [-o DIR] [-j N] [--shard K/N] [--retry-failed] [-q]\n"
-                            "       glidesim sweep merge DIR [-q]\n\n"
-                            "Runs every case of a sweep file (a base scene, axes over scene keys, seeds,\n"
-                            "or a scatter diagram of sea states; see docs/sweeps.md) and collects them.\n\n"
-                            "options:\n"
-                            "  -o, --output DIR      sweep folder (default out/<sweep name>; created with parents)\n"
-                            "  -j, --jobs N          cases run at once, each in its own process\n"
-                            "                        (default: SLURM_CPUS_PER_TASK if set, else all cores)\n"
-                            "  --shard K/N           run only the K-th of N slices (K = 1..N; case i is in\n"
-                            "                        slice i mod N + 1). Under a Slurm job array the slice is\n"
-                            "                        SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1 of\n"
-                            "                        SLURM_ARRAY_TASK_COUNT unless --shard is given\n"
-                            "  --retry-failed        run failed cases again (they are kept otherwise)\n"
-                            "  -q, --quiet           no progress output\n"
-                            "  -h, --help            this help\n\n"
-                            "DIR/cases.csv (case_id, every varied key, seed, weight) is written first; each\n"
-                            "case's run outputs appear in DIR/cases/<id>/ only once complete. Run the same\n"
-                            "command again after an interruption: finished cases are kept, the rest run.\n"
-                            "When every case is finished: DIR/results.csv (one row per case), DIR/timing.csv\n"
-                            "(wall times) and, for a scatter diagram, DIR/climate.json and a printed table.\n"
-                            "`glidesim sweep merge DIR` does that step alone (after the shards of a cluster\n"
-                            "job). results.csv is byte-identical however the cases were run.\n\n"
-                            "exit status: 0 all cases ran, 1 some case failed (each is in results.csv with its\n"
-                            "message) or could not be written, 2 bad input (sweep file, a case's scene,\n"
-                            "command line), 130/143 interrupted by SIGINT/SIGTERM (run again to\n"
-                            "continue)\n";
+static const char USAGE[] =
+    "usage: glidesim sweep SWEEP.yaml [-o DIR] [-j N] [--shard K/N] [--retry-failed] [--check] [-q]\n"
+    "       glidesim sweep merge DIR [-q]\n\n"
+    "Runs every case of a sweep file (a base scene, axes over scene keys, seeds,\n"
+    "or a scatter diagram of sea states; see docs/sweeps.md) and collects them.\n\n"
+    "options:\n"
+    "  -o, --output DIR      sweep folder (default out/<sweep name>; created with parents)\n"
+    "  -j, --jobs N          cases run at once, each in its own process\n"
+    "                        (default: SLURM_CPUS_PER_TASK if set, else all cores)\n"
+    "  --shard K/N           run only the K-th of N slices (K = 1..N; case i is in\n"
+    "                        slice i mod N + 1). Under a Slurm job array the slice is\n"
+    "                        SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1 of\n"
+    "                        SLURM_ARRAY_TASK_COUNT unless --shard is given\n"
+    "  --retry-failed        run failed cases again (they are kept otherwise)\n"
+    "  --check               only read the sweep file and check every case's scene;\n"
+    "                        print the number of cases, write nothing\n"
+    "  -q, --quiet           no progress output\n"
+    "  -h, --help            this help\n\n"
+    "DIR/cases.csv (case_id, every varied key, seed, weight) is written first; each\n"
+    "case's run outputs appear in DIR/cases/<id>/ only once complete. Run the same\n"
+    "command again after an interruption: finished cases are kept, the rest run.\n"
+    "When every case is finished: DIR/results.csv (one row per case), DIR/timing.csv\n"
+    "(wall times) and, for a scatter diagram, DIR/climate.json and a printed table.\n"
+    "`glidesim sweep merge DIR` does that step alone (after the shards of a cluster\n"
+    "job). results.csv is byte-identical however the cases were run.\n\n"
+    "exit status: 0 all cases ran, 1 some case failed (each is in results.csv with its\n"
+    "message) or could not be written, 2 bad input (sweep file, a case's scene,\n"
+    "command line), 130/143 interrupted by SIGINT/SIGTERM (run again to\n"
+    "continue)\n";
 
 typedef struct sweep_opts {
     const char *sweep_path, *out_dir;
-    int jobs, shard_k, shard_n, retry_failed, quiet, merge;
+    int jobs, shard_k, shard_n, retry_failed, quiet, merge, check;
 } sweep_opts;
 
 static int usage_error(const char *what, const char *arg)
@@ -131,6 +134,8 @@ static int parse_args(int argc, char **argv, sweep_opts *o)
             shard = argv[i];
         } else if (!o->merge && !strcmp(a, "--retry-failed")) {
             o->retry_failed = 1;
+        } else if (!o->merge && !strcmp(a, "--check")) {
+            o->check = 1;
         } else if (a[0] == '-' && a[1]) {
             return usage_error("unknown option", a);
         } else if (!o->sweep_path) {
@@ -348,7 +353,7 @@ static int run_cases(scheduler *s)
         pid_t pid = waitpid(-1, &status, WNOHANG);
         if (pid > 0) {
             reap(s, pid, status);
-            progress(s, 0);
+            if (s->done < s->ntodo) progress(s, 0); /* the last line is the final one */
         } else {
             /* polled: the interrupt handler restarts system calls, a sleep it ends */
             sleep_s(0.02);
@@ -496,6 +501,12 @@ static int cmd_run(const sweep_opts *o)
     gs_sweep_cases c;
     int rc = load_and_expand(o->sweep_path, &sw, &c, 1);
     if (rc) return rc;
+    if (o->check) {
+        printf("%s: %d cases, every scene loads\n", o->sweep_path, c.n);
+        gs_sweep_cases_free(&c);
+        gs_sweep_free(&sw);
+        return 0;
+    }
     char dir[1024];
     if (o->out_dir)
         snprintf(dir, sizeof dir, "%s", o->out_dir);

@@ -4,3 +4,9 @@
 gs_add_test(test_sweep_file SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_file.c LIBS gs_sweep gs_scene gs_sim)
 gs_add_test(test_cli_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_sweep.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
 add_dependencies(test_cli_sweep glidesim)
+# A real Slurm (root, slurm-wlm and munge from .ci/install-deps): not in the
+# ASan run, which would start a second cluster for the same check.
+gs_add_test(test_slurm_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_sweep.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
+            LABELS slurm NO_SANITIZE)
+add_dependencies(test_slurm_sweep glidesim)
+set_tests_properties(test_slurm_sweep PROPERTIES TIMEOUT 300)
