@@ -19,6 +19,10 @@ static void plot_usage(FILE *f)
                "shows one run).\n\n"
                "  --figure NAME  one of:");
     for (int i = 0; i < GS_FIG_COUNT; i++) fprintf(f, " %s", gs_plot_figure_name((gs_plot_figure)i));
+    fprintf(f, "\n                 and from a sweep folder (glidesim sweep): speed-map (Hs x period\n"
+               "                 heat map of a scatter sweep), speed-polar (speed against the relative\n"
+               "                 wave direction), sweep-scatter [--x KEY] [--y COLUMN] (any result\n"
+               "                 against any varied key; default the first key and sg_speed_mean_m_s)");
     fprintf(f, "\n  -o FILE        output; the extension picks PNG, SVG or PDF\n"
                "  --label L      legend label of the next run folder, in order (default: folder name)\n"
                "  --body B       sg, sf or both (default both: SF and SG where both apply)\n"
@@ -150,6 +154,7 @@ static int report(const gs_error *err)
 
 int gs_cmd_plot(int argc, char **argv)
 {
+    if (gs_cmd_plot_sweep_is(argc, argv)) return gs_cmd_plot_sweep(argc, argv); /* app/cmd_plot_sweep.c */
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             plot_usage(stdout);

@@ -21,5 +21,8 @@ int gs_cmd_validate(int argc, char **argv);  /* app/cmd_validate.c */
 int gs_cmd_keys(int argc, char **argv);      /* app/cmd_keys.c */
 int gs_cmd_umbilical(int argc, char **argv); /* app/cmd_umbilical.c */
 int gs_cmd_sweep(int argc, char **argv);     /* app/cmd_sweep.c */
+/* `glidesim plot` of a sweep folder (app/cmd_plot_sweep.c). */
+int gs_cmd_plot_sweep_is(int argc, char **argv);
+int gs_cmd_plot_sweep(int argc, char **argv);
 
 #endif

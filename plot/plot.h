@@ -115,6 +115,12 @@ typedef struct gs_plot_file_desc {
  * in the same folder that is renamed into place only when complete. */
 int gs_plot_write(const char *path, const gs_plot_file_desc *file, const gs_plot_desc *desc, gs_error *err);
 
+/* The same for any drawing: draw(cr, width, height, user, err) fills the
+ * box (points); title goes into the PDF's metadata (NULL: none). */
+typedef int (*gs_plot_draw_fn)(cairo_t *cr, double width, double height, const void *user, gs_error *err);
+int gs_plot_write_with(const char *path, const gs_plot_file_desc *file, const char *title, gs_plot_draw_fn draw,
+                       const void *user, gs_error *err);
+
 /* Releases the process-wide font caches (pango's font map, cairo's static
  * data, fontconfig), so leak checkers see a clean exit. Call at most once,
  * after the last draw, when nothing else in the process uses them. */

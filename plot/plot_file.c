@@ -155,7 +155,8 @@ static cairo_status_t write_to_file(void *closure, const unsigned char *data, un
 }
 
 /* Draws into a vector surface or an image and streams it to f. */
-static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_desc *desc, FILE *f, gs_error *err)
+static int render(file_kind kind, const gs_plot_file_desc *fd, const char *title, gs_plot_draw_fn draw,
+                  const void *user, FILE *f, gs_error *err)
 {
     double w_pt = fd->width_mm * PT_PER_MM, h_pt = fd->height_mm * PT_PER_MM;
     cairo_surface_t *s;
@@ -172,7 +173,7 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_des
         /* a fixed date instead of "now": the same figure gives the same file */
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "glidesim " GLIDESIM_VERSION);
-        if (desc->title) cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, desc->title);
+        if (title) cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title);
     }
     if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
         gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cairo surface: %s",
@@ -183,7 +184,7 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_des
     }
     cairo_t *cr = cairo_create(s);
     if (kind == KIND_PNG) cairo_scale(cr, (double)wpx / w_pt, (double)hpx / h_pt);
-    int rc = gs_plot_draw(cr, w_pt, h_pt, desc, err);
+    int rc = draw(cr, w_pt, h_pt, user, err);
     cairo_destroy(cr);
     if (rc == 0 && kind == KIND_PNG) {
         cairo_surface_flush(s);
@@ -204,7 +205,18 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const gs_plot_des
     return rc;
 }
 
+static int draw_figure(cairo_t *cr, double w, double h, const void *user, gs_error *err)
+{
+    return gs_plot_draw(cr, w, h, (const gs_plot_desc *)user, err);
+}
+
 int gs_plot_write(const char *path, const gs_plot_file_desc *file, const gs_plot_desc *desc, gs_error *err)
+{
+    return gs_plot_write_with(path, file, desc->title, draw_figure, desc, err);
+}
+
+int gs_plot_write_with(const char *path, const gs_plot_file_desc *file, const char *title, gs_plot_draw_fn draw,
+                       const void *user, gs_error *err)
 {
     file_kind kind = kind_of(path);
     if (kind == KIND_UNKNOWN)
@@ -224,7 +236,7 @@ int gs_plot_write(const char *path, const gs_plot_file_desc *file, const gs_plot
         unlink(tmp);
         return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "cannot open: %s", strerror(errno));
     }
-    int rc = render(kind, &fd, desc, f, err);
+    int rc = render(kind, &fd, title, draw, user, f, err);
     if (fclose(f) != 0 && rc == 0) rc = gs_error_set(err, GS_ERR_IO, path, 0, NULL, "write error: %s", strerror(errno));
     /* mkstemp makes the file 0600; a figure is an ordinary document */
     if (rc == 0) {
