@@ -7,6 +7,7 @@
  * is finished the tables are merged (results.csv, timing.csv, and for a
  * scatter diagram climate.json). See docs/sweeps.md. */
 #define _DEFAULT_SOURCE
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -26,6 +27,7 @@
 #include "interrupt.h"
 #include "commands.h"
 #include "progress.h"
+#include "run_dir.h"
 #include "sweep_case.h"
 #include "sweep_dir.h"
 
@@ -158,6 +160,32 @@ static int parse_args(int argc, char **argv, sweep_opts *o)
 }
 
 static int in_shard(const sweep_opts *o, int index) { return o->shard_n == 0 || index % o->shard_n == o->shard_k - 1; }
+
+/* Staging folders of this shard's cases left by a killed sweep
+ * (DIR/cases/.<id>.glidesim-staging.PID, app/run_dir.c). A case killed
+ * between its swap and the removal of the folder it replaced leaves one
+ * beside a finished case, which no later run of that case would clear. The
+ * caller holds this shard's lock, and the case processes of a killed sweep
+ * die with it (and hold the lock until they do), so none is in use. */
+static void remove_stale_staging(const char *dir, const sweep_opts *o, int ncases)
+{
+    char cases[1100];
+    snprintf(cases, sizeof cases, "%s/cases", dir);
+    DIR *d = opendir(cases);
+    if (!d) return;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *tag = strstr(e->d_name, ".glidesim-staging.");
+        if (e->d_name[0] != '.' || !tag || tag == e->d_name) continue;
+        char *end;
+        long i = strtol(e->d_name + 1, &end, 10);
+        if (end != tag || i < 0 || i >= ncases || !in_shard(o, (int)i)) continue;
+        char path[1400];
+        snprintf(path, sizeof path, "%s/%s", cases, e->d_name);
+        gs_remove_tree(path);
+    }
+    closedir(d);
+}
 
 static int is_finished(const char *dir, const gs_sweep_case *k, int retry_failed)
 {
@@ -524,6 +552,7 @@ static int cmd_run(const sweep_opts *o)
         rc = gs_cli_exit_status(&err);
     }
     if (rc) goto out;
+    remove_stale_staging(dir, o, c.n);
 
     scheduler s;
     memset(&s, 0, sizeof s);

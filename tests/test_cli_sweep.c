@@ -72,6 +72,21 @@ static void test_jobs_and_shards_identical(void **state)
     assert_string_equal(got, ref);
     free(got);
 
+    /* the sweep figures read the folder: a scatter of it, and no polar
+     * without a wave-direction axis */
+    char png[1200];
+    snprintf(png, sizeof png, "%s/scatter.png", dir);
+    const char *scatter[] = {"plot", dir, "--figure", "sweep-scatter", "-o", png, NULL};
+    run_expect(scatter, 0);
+    assert_true(cli_path_exists(png));
+    snprintf(png, sizeof png, "%s/polar.png", dir);
+    const char *polar[] = {"plot", dir, "--figure", "speed-polar", "-o", png, NULL};
+    cli_result pr = cli_run(NULL, polar);
+    cli_expect_status(&pr, 2);
+    assert_non_null(strstr(pr.err, "sea.direction_deg"));
+    cli_result_free(&pr);
+    assert_false(cli_path_exists(png));
+
     cli_fresh_dir("sweep_shards", dir, sizeof dir);
     static const char *const SHARDS[] = {"3/4", "1/4", "4/4", "2/4"};
     for (int k = 0; k < 4; k++) {
