@@ -265,6 +265,7 @@ static void text_at(cairo_t *cr, double font_pt, const char *markup, double x, d
     cairo_set_source_rgb(cr, color.r, color.g, color.b);
     cairo_move_to(cr, x - tw / (2.0 * PANGO_SCALE), y - th / (2.0 * PANGO_SCALE));
     pango_cairo_show_layout(cr, l);
+    cairo_new_path(cr); /* no current point left for the next path to start from */
     pango_font_description_free(fd);
     g_object_unref(l);
 }
@@ -337,8 +338,7 @@ static int draw_speed_map(cairo_t *cr, double w, double h, const gs_sweep_plot_d
             if (y0 - y1 > 2.3 * fpt) {
                 text_at(cr, fpt, txt, 0.5 * (x0 + x1), 0.5 * (y0 + y1), tc);
             } else if (y0 - y1 > 1.1 * fpt) { /* a thin row: the numbers on one line */
-                if (isfinite(u))
-                    snprintf(txt, sizeof txt, "<b>%.3f</b>  %.2f %%", u, 100 * wt);
+                if (isfinite(u)) snprintf(txt, sizeof txt, "<b>%.3f</b>  %.2f %%", u, 100 * wt);
                 text_at(cr, fpt, txt, 0.5 * (x0 + x1), 0.5 * (y0 + y1), tc);
             }
         }
@@ -412,7 +412,9 @@ static int draw_polar(cairo_t *cr, double w, double h, const gs_sweep_plot_desc 
         cairo_stroke(cr);
         char lab[32];
         snprintf(lab, sizeof lab, "%.2g", r);
-        text_at(cr, font * 0.8, lab, cxp + 0.7 * font, cyp - R * r / rmax + 0.6 * font, (gs_rgb){0.4, 0.4, 0.4});
+        /* along the 15 deg line, between the spokes */
+        double rr = R * r / rmax;
+        text_at(cr, font * 0.8, lab, cxp + rr * sin(G_PI / 12), cyp - rr * cos(G_PI / 12), (gs_rgb){0.4, 0.4, 0.4});
     }
     for (int a = 0; a < 360; a += 30) {
         double th = a * G_PI / 180;
@@ -463,7 +465,7 @@ static int draw_polar(cairo_t *cr, double w, double h, const gs_sweep_plot_desc 
         }
         char lab[64];
         if (hc >= 0)
-            snprintf(lab, sizeof lab, "H<sub>s</sub> %g m", uh[k]);
+            snprintf(lab, sizeof lab, "<i>H</i>s %g m", uh[k]);
         else
             snprintf(lab, sizeof lab, "mean SG speed");
         text_at(cr, font * 0.9, lab, 4 * font, top + (1.2 + 1.3 * k) * font, col);
