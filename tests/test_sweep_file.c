@@ -70,7 +70,7 @@ static void test_expansion_order_and_count(void **state)
     static const char *const HS[] = {"0.5", "0.5", "1.25", "1.25"};
     static const char *const WP[] = {"1.0", "1.0", "0.84", "0.84"};
     for (int i = 0; i < c.n; i++) {
-        char id[8];
+        char id[16];
         snprintf(id, sizeof id, "%04d", i);
         assert_string_equal(c.cases[i].id, id);
         assert_string_equal(c.cases[i].varied_values[0], RUDDER[i]);
