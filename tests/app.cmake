@@ -21,3 +21,9 @@ endif()
 gs_add_test(test_format_g9 SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_format_g9.c ${PROJECT_SOURCE_DIR}/app/format_g9.c
             LIBS m)
 target_include_directories(test_format_g9 PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# The installed program, moved, with the source and build trees hidden; the .deb.
+gs_add_test(test_install SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_install.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
+            LABELS install NO_SANITIZE)
+target_compile_definitions(test_install PRIVATE PROJECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CMAKE_COMMAND="${CMAKE_COMMAND}" CPACK_COMMAND="${CMAKE_CPACK_COMMAND}")
+add_dependencies(test_install glidesim)
