@@ -2,7 +2,11 @@
 # units, the command as a subprocess on tiny sweeps, and a real one-node
 # Slurm cluster running the shipped sbatch script.
 gs_add_test(test_sweep_file SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_file.c LIBS gs_sweep gs_scene gs_sim)
-gs_add_test(test_cli_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_sweep.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c)
+# Not in the ASan run: its interrupt tests wait on cases of a fixed
+# simulated length, minutes each under the sanitizers (the reader and the
+# expansion are covered there by test_sweep_file).
+gs_add_test(test_cli_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_sweep.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
+            NO_SANITIZE)
 add_dependencies(test_cli_sweep glidesim)
 # A real Slurm (root, slurm-wlm and munge from .ci/install-deps): not in the
 # ASan run, which would start a second cluster for the same check.
