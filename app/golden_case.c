@@ -101,20 +101,17 @@ static int render_desc_from_scene(const gs_scene *sc, const char *backend_overri
     return 0;
 }
 
-/* Image-space stand-in for "umbilical not drawn" (the renderer has no switch
- * for it): every pixel within 3 px of the projected float-glider chord takes
- * the colour 8 px to its side, i.e. the sea next to the cable. */
-static void mutate_hide_umbilical(gs_image *img, const gs_camera *cam, const gs_sample *s)
+/* Pixels within 3 px of the projected segment a-b take the colour 8 px to
+ * its side in src (the sea next to the cable). */
+static void hide_segment(gs_image *img, const gs_image *src, const gs_camera *cam, const double *a, const double *b)
 {
     double ax, ay, bx, by;
-    if (!gs_camera_project(cam, img->width, img->height, s->sf.north_m, s->sf.east_m, s->sf.down_m + 0.2, &ax, &ay) ||
-        !gs_camera_project(cam, img->width, img->height, s->sg.north_m, s->sg.east_m, s->sg.down_m - 0.3, &bx, &by))
+    if (!gs_camera_project(cam, img->width, img->height, a[0], a[1], a[2], &ax, &ay) ||
+        !gs_camera_project(cam, img->width, img->height, b[0], b[1], b[2], &bx, &by))
         return;
     double dx = bx - ax, dy = by - ay, len = sqrt(dx * dx + dy * dy);
     if (len < 1) return;
     double nx = -dy / len, ny = dx / len; /* unit normal of the chord */
-    gs_image src;
-    if (gs_image_copy(&src, img, NULL)) return;
     for (int y = 0; y < img->height; y++)
         for (int x = 0; x < img->width; x++) {
             double u = ((x + 0.5 - ax) * dx + (y + 0.5 - ay) * dy) / (len * len);
@@ -122,8 +119,26 @@ static void mutate_hide_umbilical(gs_image *img, const gs_camera *cam, const gs_
             if (u < 0 || u > 1 || dist > 3) continue;
             int sx = (int)lround(x + 8 * nx), sy = (int)lround(y + 8 * ny);
             if (sx < 0 || sy < 0 || sx >= img->width || sy >= img->height) continue;
-            memcpy(gs_image_pixel(img, x, y), gs_image_pixel(&src, sx, sy), 4);
+            memcpy(gs_image_pixel(img, x, y), gs_image_pixel(src, sx, sy), 4);
         }
+}
+
+/* Image-space stand-in for "umbilical not drawn" (the renderer has no switch
+ * for it): the pixels along the projected float-glider chord (the spring),
+ * or along the simulated cable's nodes, take the colour of the sea beside
+ * them. */
+static void mutate_hide_umbilical(gs_image *img, const gs_camera *cam, const gs_sample *s, const gs_cable_frame *c)
+{
+    gs_image src;
+    if (gs_image_copy(&src, img, NULL)) return;
+    if (c->n_nodes >= 2) {
+        for (int k = 0; k + 1 < c->n_nodes; k++)
+            hide_segment(img, &src, cam, c->node_ned_m + 3 * k, c->node_ned_m + 3 * (k + 1));
+    } else {
+        double a[3] = {s->sf.north_m, s->sf.east_m, s->sf.down_m + 0.2};
+        double b[3] = {s->sg.north_m, s->sg.east_m, s->sg.down_m - 0.3};
+        hide_segment(img, &src, cam, a, b);
+    }
     gs_image_free(&src);
 }
 
@@ -138,18 +153,15 @@ static void mutate_water_shift(gs_image *img)
     }
 }
 
-/* The simulated cable at t (a model with a shape of its own), interpolated
- * between the recorded frames as the samples are; none for the spring. */
-static int cable_at(gs_renderer *r, const gs_sim *sim, const gs_record *rec, double t, gs_error *err)
+/* The simulated cable at t into f (a model with a shape of its own),
+ * interpolated between the recorded frames as the samples are; none (f
+ * empty) for the spring. */
+static int cable_at(gs_renderer *r, const gs_sim *sim, const gs_record *rec, double t, gs_cable_frame *f, gs_error *err)
 {
+    f->n_nodes = 0;
     if (!gs_umbilical_has_shape(gs_sim_umbilical(sim))) return gs_renderer_set_cable(r, NULL, err);
-    gs_cable_frame f;
-    gs_cable_frame_init(&f);
-    int rc = gs_cable_frame_at(&f, &rec->cable, t) == 0
-                 ? gs_renderer_set_cable(r, &f, err)
-                 : gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "no cable record");
-    gs_cable_frame_free(&f);
-    return rc;
+    if (gs_cable_frame_at(f, &rec->cable, t)) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "no cable record");
+    return gs_renderer_set_cable(r, f, err);
 }
 
 /* Renders out->nframes frames at out->t_s from the recorded run. */
@@ -157,19 +169,23 @@ static int render_frames(gs_renderer *r, const gs_scene *sc, const gs_golden_cas
                          const gs_sim *sim, gs_golden_frames *out, gs_error *err)
 {
     const gs_wave_field *wf = gs_sim_get_wave_field(sim);
-    for (int i = 0; i < out->nframes; i++) {
+    gs_cable_frame cable;
+    gs_cable_frame_init(&cable);
+    int rc = 0;
+    for (int i = 0; rc == 0 && i < out->nframes; i++) {
         gs_sample s;
         sample_at(rec, sc->sim.output_period_s, out->t_s[i], &s);
-        if (cable_at(r, sim, rec, out->t_s[i], err)) return -1;
+        if ((rc = cable_at(r, sim, rec, out->t_s[i], &cable, err)) != 0) break;
         if (d->mutation == GS_GOLDEN_MUT_MOVE_FLOAT) s.sf.north_m += d->move_cm / 100.0;
         gs_image *img = &out->frames[i];
-        if (gs_image_make(img, sc->render.width, sc->render.height, err) ||
-            gs_renderer_frame(r, wf, &s, img->rgba, err))
-            return -1;
-        if (d->mutation == GS_GOLDEN_MUT_HIDE_UMBILICAL) mutate_hide_umbilical(img, gs_renderer_camera(r), &s);
+        if ((rc = gs_image_make(img, sc->render.width, sc->render.height, err)) != 0 ||
+            (rc = gs_renderer_frame(r, wf, &s, img->rgba, err)) != 0)
+            break;
+        if (d->mutation == GS_GOLDEN_MUT_HIDE_UMBILICAL) mutate_hide_umbilical(img, gs_renderer_camera(r), &s, &cable);
         if (d->mutation == GS_GOLDEN_MUT_WATER_SHIFT) mutate_water_shift(img);
     }
-    return 0;
+    gs_cable_frame_free(&cable);
+    return rc;
 }
 
 static int render_record(const gs_render_desc *rd, const gs_scene *sc, const gs_golden_case_desc *d,
