@@ -21,8 +21,9 @@
 
 #define OUT GS_TEST_BINARY_DIR "/Testing/Temporary/golden-test"
 
-static const char *const CASES[] = {"follow_calm", "side_moderate", "slack_umbilical", "top_turning", "underwater"};
-#define NCASES 5
+static const char *const CASES[] = {"follow_calm", "side_moderate", "slack_umbilical", "top_turning",
+                                    "underwater",  "lumped_taut",   "lumped_slack"};
+#define NCASES 7
 
 static char output[1 << 16];
 static int same_identity = -1; /* does this machine render like the baselines? */
