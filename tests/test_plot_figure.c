@@ -496,8 +496,8 @@ static void test_every_figure(void **state)
         "Sway speed v (m/s)",
         "Rudder angle \xce\xb4 (deg)",
         "Umbilical tension T (N)",
-        "Heading error \xcf\x88 \xe2\x88\x92 \xcf\x88"
-        "d (deg)",
+        ("Heading error \xcf\x88 \xe2\x88\x92 \xcf\x88"
+         "d (deg)"), /* split so the hex escape ends before the d */
     };
     for (int fig = 0; fig < GS_FIG_COUNT; fig++) {
         if (gs_plot_figure_needs_cable((gs_plot_figure)fig)) continue; /* test_umbilical_figures */
