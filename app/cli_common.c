@@ -2,6 +2,7 @@
  * options may come before or after SCENE on every platform, and so --set's
  * values (which may start with '-') are never mistaken for options. */
 #include "cli_common.h"
+#include "memory_limit.h"
 
 #include "../scene/scene.h"
 
@@ -156,7 +157,11 @@ int gs_cli_load_scene(const gs_cli *cli, gs_scene *sc)
 {
     gs_error err;
     memset(&err, 0, sizeof err);
-    if (gs_scene_load(sc, cli->scene_path, cli->sets, cli->nsets, &err) == 0) return 0;
+    if (gs_scene_load(sc, cli->scene_path, cli->sets, cli->nsets, &err) == 0) {
+        if (gs_memory_check_scene(sc) == 0) return 0;
+        gs_scene_free(sc);
+        return 2;
+    }
     gs_cli_print_error(&err);
     return 2;
 }

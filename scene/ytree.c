@@ -9,6 +9,8 @@
 #include <sys/stat.h>
 #include <yaml.h>
 
+#include "yaml_bounds.h"
+
 /* Deep enough for any scene; also stops alias bombs ("billion laughs"). */
 #define YTREE_MAX_DEPTH 32
 #define YTREE_MAX_NODES 100000
@@ -168,14 +170,38 @@ oom:
     return NULL;
 }
 
-static gs_ynode *load(yaml_parser_t *parser, const char *origin, int from_set, gs_error *err)
+/* libyaml's error as a message. A reader error (bad UTF-8, a control
+ * character) has a byte offset and no mark, so its line is counted from the
+ * text; a memory error is an allocation failure, not the user's syntax. */
+static void parser_error(const yaml_parser_t *parser, const char *text, size_t len, const char *origin, int from_set,
+                         gs_error *err)
+{
+    if (parser->error == YAML_MEMORY_ERROR) {
+        gs_error_set(err, GS_ERR_INTERNAL, origin, 0, NULL, "out of memory while parsing the YAML");
+        return;
+    }
+    int line = (int)parser->problem_mark.line + 1;
+    if (parser->error == YAML_READER_ERROR) {
+        line = gs_yaml_line_of(text, len, parser->problem_offset);
+        if (parser->problem_value != -1)
+            gs_error_set(err, GS_ERR_INPUT, origin, from_set ? 0 : line, NULL, "%s (byte 0x%02x)",
+                         parser->problem ? parser->problem : "cannot read the text", (unsigned)parser->problem_value);
+        else
+            gs_error_set(err, GS_ERR_INPUT, origin, from_set ? 0 : line, NULL, "%s",
+                         parser->problem ? parser->problem : "cannot read the text");
+        return;
+    }
+    gs_error_set(err, GS_ERR_INPUT, origin, from_set ? 0 : line, NULL, "YAML syntax error: %s%s%s",
+                 parser->problem ? parser->problem : "unknown problem", parser->context ? " " : "",
+                 parser->context ? parser->context : "");
+}
+
+static gs_ynode *load(yaml_parser_t *parser, const char *text, size_t len, const char *origin, int from_set,
+                      gs_error *err)
 {
     yaml_document_t doc;
     if (!yaml_parser_load(parser, &doc)) {
-        int line = from_set ? 0 : (int)parser->problem_mark.line + 1;
-        gs_error_set(err, GS_ERR_INPUT, origin, line, NULL, "YAML syntax error: %s%s%s",
-                     parser->problem ? parser->problem : "unknown problem", parser->context ? " " : "",
-                     parser->context ? parser->context : "");
+        parser_error(parser, text, len, origin, from_set, err);
         return NULL;
     }
     gs_ynode *root = NULL;
@@ -209,6 +235,21 @@ static gs_ynode *load(yaml_parser_t *parser, const char *origin, int from_set, g
     return root;
 }
 
+/* The bounds check, then libyaml on the text. */
+static gs_ynode *parse_text(const char *text, size_t len, const char *origin, int from_set, gs_error *err)
+{
+    if (gs_yaml_bounds_check(text, len, origin, from_set, err)) return NULL;
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser)) {
+        gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+        return NULL;
+    }
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+    gs_ynode *root = load(&parser, text, len, origin, from_set, err);
+    yaml_parser_delete(&parser);
+    return root;
+}
+
 gs_ynode *gs_ytree_load_file(const char *path, gs_error *err)
 {
     struct stat st;
@@ -221,35 +262,38 @@ gs_ynode *gs_ytree_load_file(const char *path, gs_error *err)
         gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot read: %s", strerror(errno));
         return NULL;
     }
-    yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser)) {
+    /* At most GS_YAML_MAX_BYTES + 1 bytes are read, so an endless file
+     * (a device, a pipe) ends too. */
+    char *text = malloc((size_t)GS_YAML_MAX_BYTES + 1);
+    if (!text) {
         fclose(f);
-        gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+        gs_error_set(err, GS_ERR_INTERNAL, path, 0, NULL, "out of memory reading the file");
         return NULL;
     }
-    yaml_parser_set_input_file(&parser, f);
-    gs_ynode *root = load(&parser, path, 0, err);
-    if (root && ferror(f)) {
-        gs_ytree_free(root);
-        root = NULL;
-        gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error");
-    }
-    yaml_parser_delete(&parser);
+    size_t len = fread(text, 1, (size_t)GS_YAML_MAX_BYTES + 1, f);
+    int read_failed = ferror(f);
+    int read_errno = errno;
     fclose(f);
+    gs_ynode *root = NULL;
+    if (read_failed)
+        gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error: %s", strerror(read_errno));
+    else if (len > (size_t)GS_YAML_MAX_BYTES)
+        gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "larger than %ld KiB; a scene or vehicle file is a few KiB",
+                     GS_YAML_MAX_BYTES / 1024);
+    else
+        root = parse_text(text, len, path, 0, err);
+    free(text);
     return root;
 }
 
 gs_ynode *gs_ytree_parse(const char *text, const char *origin, gs_error *err)
 {
-    yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser)) {
-        gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+    size_t len = strlen(text);
+    if (len > (size_t)GS_YAML_MAX_BYTES) {
+        gs_error_set(err, GS_ERR_INPUT, origin, 0, NULL, "value longer than %ld KiB", GS_YAML_MAX_BYTES / 1024);
         return NULL;
     }
-    yaml_parser_set_input_string(&parser, (const unsigned char *)text, strlen(text));
-    gs_ynode *root = load(&parser, origin, !strcmp(origin, "--set"), err);
-    yaml_parser_delete(&parser);
-    return root;
+    return parse_text(text, len, origin, !strcmp(origin, "--set"), err);
 }
 
 gs_ynode *gs_ytree_get(const gs_ynode *map, const char *key)

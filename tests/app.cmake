@@ -2,7 +2,7 @@
 # CSV and progress formatting as units, and `glidesim run` as a subprocess
 # ($GLIDESIM) on short scenes.
 set(GS_APP_UNIT_SOURCES
-    ${PROJECT_SOURCE_DIR}/app/cli_common.c ${PROJECT_SOURCE_DIR}/app/atomic_file.c
+    ${PROJECT_SOURCE_DIR}/app/cli_common.c ${PROJECT_SOURCE_DIR}/app/memory_limit.c ${PROJECT_SOURCE_DIR}/app/atomic_file.c
     ${PROJECT_SOURCE_DIR}/app/output_csv.c ${PROJECT_SOURCE_DIR}/app/format_g9.c ${PROJECT_SOURCE_DIR}/app/progress.c)
 gs_add_test(test_cli_units SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_units.c ${GS_APP_UNIT_SOURCES}
             LIBS gs_scene gs_sim)
