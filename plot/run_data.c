@@ -165,7 +165,7 @@ static int parse_row(gs_run_data *run, const csv_header *h, char **fields, int l
             char *endp;
             errno = 0;
             v = strtod(s, &endp);
-            if (*s == '\0' || *endp != '\0' || errno == ERANGE || !isfinite(v))
+            if (*s == '\0' || *endp != '\0' || (errno == ERANGE && fabs(v) > 1.0) || !isfinite(v))
                 return gs_error_set(err, GS_ERR_INPUT, file, line, COL_NAMES[c], "'%s' is not a finite number", s);
         }
         run->col[c][r] = v;

@@ -85,7 +85,10 @@ int gs_key_number(const gs_ynode *n, const char *key, double *out, gs_error *err
     double v = strtod(t, &end);
     if (end == t || *end || (t[0] == ' ' || t[0] == '\t'))
         return gs_key_error(err, n, key, "expected a number, got %s", kind_name(n, kb, sizeof kb));
-    if (!isfinite(v) || errno == ERANGE) return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
+    /* ERANGE is also set on underflow (1e-308 is a subnormal, or 0): only an
+     * overflow to infinity is "not finite". */
+    if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
+        return gs_key_error(err, n, key, "must be a finite number, got '%s'", t);
     *out = v;
     return 0;
 }

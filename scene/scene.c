@@ -70,7 +70,7 @@ static const char *const INSETS[] = {"side", "top", "umbilical", "none", NULL};
 static const gs_key_spec SCENE_KEYS[] = {
     SECTION("sim"),
     NUM("sim.duration_s", sim.duration_s, 0, 1e6, OPEN_LO),
-    NUM("sim.dt_s", sim.dt_s, 0, 0.1, OPEN_LO),
+    NUM("sim.dt_s", sim.dt_s, 1e-6, 0.1, 0),
     {"sim.seed", GS_KEY_UINT64, SOFF(sim.seed), 0, 0, 0, 0, 0, NULL},
     NUM("sim.output_period_s", sim.output_period_s, 0, 3600, OPEN_LO),
     DEG("sim.initial_heading_deg", sim.initial_heading_rad, -360, 360, 0),
@@ -113,9 +113,9 @@ static const gs_key_spec SCENE_KEYS[] = {
     NUM("control.kp", sim.control.kp, 0, 1000, 0),
     NUM("control.ki", sim.control.ki, 0, 1000, 0),
     NUM("control.kd", sim.control.kd, 0, 1000, 0),
-    DEG("control.rudder_max_deg", sim.control.rudder_max_rad, 0, 90, OPEN_LO),
-    DEG("control.rudder_rate_max_deg_s", sim.control.rudder_rate_max_rad_s, 0, 1000, OPEN_LO),
-    NUM("control.sample_period_s", sim.control.sample_period_s, 0, 60, OPEN_LO),
+    DEG("control.rudder_max_deg", sim.control.rudder_max_rad, 0.1, 90, 0),
+    DEG("control.rudder_rate_max_deg_s", sim.control.rudder_rate_max_rad_s, 0.01, 1000, 0),
+    NUM("control.sample_period_s", sim.control.sample_period_s, 1e-6, 60, 0),
 
     SECTION("render"),
     INT("render.width", render.width, 2, 16384, GS_KEY_EVEN),
@@ -157,9 +157,13 @@ gs_keys_desc gs_scene_keys(gs_scene *sc)
 }
 
 /* An error about path: at its node if the tree has it, else at the scene. */
+static const gs_ynode *blame(const gs_ynode *root, const char *key, char *blamed, size_t size);
 static int error_at(const gs_ynode *root, const char *path, const char *scene_path, gs_error *err, const char *msg)
 {
-    const gs_ynode *n = gs_ytree_find(root, path);
+    char blamed[128];
+    const gs_ynode *n = blame(root, path, blamed, sizeof blamed);
+    if (n && strcmp(blamed, path))
+        return gs_key_error(err, n, blamed, "%s, not given, defaults from this value: %s", path, msg);
     if (n) return gs_key_error(err, n, path, "%s", msg);
     return gs_error_set(err, GS_ERR_INPUT, scene_path, 0, path, "%s", msg);
 }
@@ -370,6 +374,36 @@ static int load_rao(gs_scene *sc, const gs_ynode *root, gs_error *err)
     return 0;
 }
 
+/* Keys whose default follows from other keys: when a check fails on such a
+ * key the user never wrote, the error goes to the key they did write (the
+ * value that made the default fail), not to a name absent from the file. */
+static const struct {
+    const char *key, *from[3];
+} DERIVED[] = {
+    {"control.sample_period_s", {"sim.dt_s", NULL}},
+    {"sim.output_period_s", {"sim.dt_s", NULL}},
+    {"current.water_depth_m", {"vehicle.umbilical.length_m", "vehicle.file", NULL}},
+    {"sim.dt_s", {"vehicle.umbilical.stiffness_n_m", "vehicle.float.mass_kg", "vehicle.glider.mass_kg"}},
+};
+
+/* The node to report a failed check of key at: key's own, else the written
+ * key its default follows from (its name into blamed), else NULL. */
+static const gs_ynode *blame(const gs_ynode *root, const char *key, char *blamed, size_t size)
+{
+    const gs_ynode *n = gs_ytree_find(root, key);
+    snprintf(blamed, size, "%s", key);
+    if (n) return n;
+    for (size_t i = 0; i < sizeof DERIVED / sizeof DERIVED[0]; i++) {
+        if (strcmp(DERIVED[i].key, key)) continue;
+        for (int k = 0; k < 3 && DERIVED[i].from[k]; k++)
+            if ((n = gs_ytree_find(root, DERIVED[i].from[k]))) {
+                snprintf(blamed, size, "%s", DERIVED[i].from[k]);
+                return n;
+            }
+    }
+    return NULL;
+}
+
 /* The sim's own check names a desc field; point at the scene line if we can. */
 static int sim_check(gs_scene *sc, const gs_ynode *root, gs_error *err)
 {
@@ -379,7 +413,14 @@ static int sim_check(gs_scene *sc, const gs_ynode *root, gs_error *err)
     if (gs_sim_desc_check(&resolved, &e)) {
         e.kind = GS_ERR_INPUT;
         if (!e.file[0]) {
-            const gs_ynode *n = e.key[0] ? gs_ytree_find(root, e.key) : NULL;
+            char blamed[sizeof e.key];
+            const gs_ynode *n = e.key[0] ? blame(root, e.key, blamed, sizeof blamed) : NULL;
+            if (n && strcmp(blamed, e.key)) {
+                char msg[sizeof e.message];
+                snprintf(msg, sizeof msg, "%.100s, not given, defaults from this value: %.340s", e.key, e.message);
+                snprintf(e.message, sizeof e.message, "%s", msg);
+                snprintf(e.key, sizeof e.key, "%s", blamed);
+            }
             snprintf(e.file, sizeof e.file, "%s", n ? n->origin : sc->path);
             e.line = n ? n->line : 0;
         }

@@ -70,8 +70,8 @@ static const bad_case CASES[] = {
     {"hs_without_peak", OK_SIM "sea:\n  hs_m: 1\n", NULL, 4, "sea.hs_m", "needs sea.peak_frequency_rad_s"},
     /* out of range */
     {"negative_hs", OK_SIM "sea:\n  hs_m: -0.5\n  peak_period_s: 7\n", NULL, 4, "sea.hs_m", "must be in [0, 20]"},
-    {"dt_zero", "sim:\n  duration_s: 10\n  dt_s: 0\n", NULL, 3, "sim.dt_s", "must be in (0, 0.1]"},
-    {"dt_negative", "sim:\n  duration_s: 10\n  dt_s: -0.01\n", NULL, 3, "sim.dt_s", "must be in (0, 0.1]"},
+    {"dt_zero", "sim:\n  duration_s: 10\n  dt_s: 0\n", NULL, 3, "sim.dt_s", "must be in [1e-6, 0.1]"},
+    {"dt_negative", "sim:\n  duration_s: 10\n  dt_s: -0.01\n", NULL, 3, "sim.dt_s", "must be in [1e-6, 0.1]"},
     {"dt_too_big", "sim:\n  duration_s: 10\n  dt_s: 0.2\n", NULL, 3, "sim.dt_s", "got 0.2"},
     {"components_zero", OK_SIM "sea:\n  components: 0\n", NULL, 4, "sea.components", "must be in [1, 4096]"},
     {"components_big", OK_SIM "sea:\n  components: 5000\n", NULL, 4, "sea.components", "got 5000"},
@@ -119,6 +119,12 @@ static const bad_case CASES[] = {
     {"set_unknown", OK_SIM, "sea.hs_mm=1", 0, "sea.hs_mm", "unknown key"},
     {"set_type", OK_SIM, "sim.duration_s=long", 0, "sim.duration_s", "expected a number"},
     {"set_range", OK_SIM, "sea.components=0", 0, "sea.components", "must be in [1, 4096]"},
+    /* a check of a key the user did not write goes to the key they wrote */
+    {"derived_water_depth", OK_SIM, "vehicle.umbilical.length_m=500", 0, "vehicle.umbilical.length_m",
+     "current.water_depth_m, not given, defaults from this value: must exceed"},
+    {"derived_output_period", "sim:\n  duration_s: 10\n  dt_s: 0.03\n", NULL, 3, "sim.dt_s",
+     "sim.output_period_s, not given, defaults from this value"},
+    {"dt_tiny", OK_SIM, "sim.dt_s=1e-9", 0, "sim.dt_s", "must be in [1e-6, 0.1], got 1e-09"},
     {"set_through_scalar", OK_SIM, "sim.duration_s.x=1", 0, "sim.duration_s.x", "not a section"},
     {"set_syntax", OK_SIM, "control.schedule=[[0,1]", 0, "control.schedule", "YAML syntax error"},
     {"set_no_key", OK_SIM, "=3", 0, "", "expected key.path=value"},
