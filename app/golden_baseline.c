@@ -3,6 +3,7 @@
 #include "golden_baseline.h"
 #ifdef GS_GOLDEN_HAVE_RENDER
 
+#include <jansson.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,7 +11,6 @@
 
 #include "atomic_file.h"
 #include "json_write.h"
-#include "ytree.h"
 
 /* Defaults of the tolerant path. No second Mesa build was at hand to
  * calibrate them against real cross-version differences; they come from what
@@ -113,107 +113,135 @@ int gs_golden_baseline_save(const gs_golden_baseline *b, const gs_golden_frames 
     return save_json(b, path, name, err);
 }
 
-/* ---- reading: libyaml reads the JSON we write (JSON is a subset of YAML's flow style) ---- */
+/* ---- reading: jansson; every number range-checked before it is cast ---- */
 
-/* Scalar text of root.path, or NULL with err naming file, line and key. */
-static const char *json_text(const gs_ynode *root, const char *path, const char *file, gs_error *err)
+/* Member root.path ("identity.msaa"), or NULL with err naming file and key. */
+static json_t *member(json_t *root, const char *path, const char *file, gs_error *err)
 {
-    const gs_ynode *n = gs_ytree_find(root, path);
-    if (!n || n->kind != GS_YNODE_SCALAR) {
-        gs_error_set(err, GS_ERR_INPUT, file, n ? n->line : 0, path, "missing or not a value");
-        return NULL;
+    char part[64];
+    json_t *cur = root;
+    for (const char *p = path; cur;) {
+        size_t len = strcspn(p, ".");
+        snprintf(part, sizeof part, "%.*s", (int)len, p);
+        cur = json_is_object(cur) ? json_object_get(cur, part) : NULL;
+        if (!p[len]) break;
+        p += len + 1;
     }
-    return n->text;
+    if (!cur) gs_error_set(err, GS_ERR_INPUT, file, 0, path, "missing");
+    return cur;
 }
 
-static int json_number(const gs_ynode *root, const char *path, const char *file, double *out, gs_error *err)
+static int read_number(json_t *root, const char *path, const char *file, double lo, double hi, double *out,
+                       gs_error *err)
 {
-    const char *t = json_text(root, path, file, err);
-    if (!t) return -1;
-    char *end;
-    *out = strtod(t, &end);
-    if (end == t || *end)
-        return gs_error_set(err, GS_ERR_INPUT, file, gs_ytree_find(root, path)->line, path, "'%s' is not a number", t);
+    json_t *v = member(root, path, file, err);
+    if (!v) return -1;
+    if (!json_is_number(v)) return gs_error_set(err, GS_ERR_INPUT, file, 0, path, "must be a number");
+    double x = json_number_value(v);
+    if (!(x >= lo && x <= hi))
+        return gs_error_set(err, GS_ERR_INPUT, file, 0, path, "must be in [%g, %g], got %.10g", lo, hi, x);
+    *out = x;
     return 0;
 }
 
-static int json_copy(const gs_ynode *root, const char *path, const char *file, char *out, size_t size, gs_error *err)
+/* A number that is also a whole number (a count, a size). */
+static int read_whole(json_t *root, const char *path, const char *file, double lo, double hi, double *out,
+                      gs_error *err)
 {
-    const char *t = json_text(root, path, file, err);
-    if (!t) return -1;
-    snprintf(out, size, "%s", t);
+    if (read_number(root, path, file, lo, hi, out, err)) return -1;
+    if (*out != (double)(long long)*out)
+        return gs_error_set(err, GS_ERR_INPUT, file, 0, path, "must be a whole number, got %.10g", *out);
     return 0;
 }
 
-static int read_identity(const gs_ynode *root, const char *file, gs_golden_identity *id, gs_error *err)
+static int read_string(json_t *root, const char *path, const char *file, char *out, size_t size, gs_error *err)
+{
+    json_t *v = member(root, path, file, err);
+    if (!v) return -1;
+    if (!json_is_string(v)) return gs_error_set(err, GS_ERR_INPUT, file, 0, path, "must be a string");
+    if (json_string_length(v) >= size)
+        return gs_error_set(err, GS_ERR_INPUT, file, 0, path, "longer than %zu characters", size - 1);
+    snprintf(out, size, "%s", json_string_value(v));
+    return 0;
+}
+
+static int read_identity(json_t *root, const char *file, gs_golden_identity *id, gs_error *err)
 {
     double msaa;
-    if (json_copy(root, "identity.gl_renderer", file, id->gl_renderer, sizeof id->gl_renderer, err) ||
-        json_copy(root, "identity.gl_version", file, id->gl_version, sizeof id->gl_version, err) ||
-        json_copy(root, "identity.mesa", file, id->mesa, sizeof id->mesa, err) ||
-        json_copy(root, "identity.llvm", file, id->llvm, sizeof id->llvm, err) ||
-        json_copy(root, "identity.backend", file, id->backend, sizeof id->backend, err) ||
-        json_number(root, "identity.msaa", file, &msaa, err))
+    if (read_string(root, "identity.gl_renderer", file, id->gl_renderer, sizeof id->gl_renderer, err) ||
+        read_string(root, "identity.gl_version", file, id->gl_version, sizeof id->gl_version, err) ||
+        read_string(root, "identity.mesa", file, id->mesa, sizeof id->mesa, err) ||
+        read_string(root, "identity.llvm", file, id->llvm, sizeof id->llvm, err) ||
+        read_string(root, "identity.backend", file, id->backend, sizeof id->backend, err) ||
+        read_whole(root, "identity.msaa", file, 0, 64, &msaa, err))
         return -1;
     id->msaa = (int)msaa;
     /* baselines made before the FXAA pass have no antialias entry: they
      * were multisampled (or not at all) */
-    if (gs_ytree_find(root, "identity.antialias"))
-        return json_copy(root, "identity.antialias", file, id->antialias, sizeof id->antialias, err);
+    json_t *ident = json_object_get(root, "identity");
+    if (json_object_get(ident, "antialias"))
+        return read_string(root, "identity.antialias", file, id->antialias, sizeof id->antialias, err);
     snprintf(id->antialias, sizeof id->antialias, "%s", id->msaa > 1 ? "msaa" : "none");
     return 0;
 }
 
-static int read_tolerance(const gs_ynode *root, const char *file, gs_golden_tolerance *tol, gs_error *err)
+static int read_tolerance(json_t *root, const char *file, gs_golden_tolerance *tol, gs_error *err)
 {
     double v[4];
-    if (json_number(root, "tolerance.threshold", file, &v[0], err) ||
-        json_number(root, "tolerance.max_diff_pixels", file, &v[1], err) ||
-        json_number(root, "tolerance.max_mean_delta", file, &v[2], err) ||
-        json_number(root, "tolerance.max_phash_distance", file, &v[3], err))
+    if (read_number(root, "tolerance.threshold", file, 0, 1, &v[0], err) ||
+        read_whole(root, "tolerance.max_diff_pixels", file, 0, 1e12, &v[1], err) ||
+        read_number(root, "tolerance.max_mean_delta", file, 0, 255, &v[2], err) ||
+        read_whole(root, "tolerance.max_phash_distance", file, 0, 64, &v[3], err))
         return -1;
     *tol = (gs_golden_tolerance){v[0], (long)v[1], v[2], (int)v[3]};
     return 0;
 }
 
-static int read_frame(const gs_ynode *fr, const char *file, gs_golden_frame *out, gs_error *err)
+static int read_frame(json_t *fr, const char *file, gs_golden_frame *out, gs_error *err)
 {
     double t, w, h;
     char ex[64], ph[64];
-    if (json_number(fr, "t_s", file, &t, err) || json_copy(fr, "file", file, out->file, sizeof out->file, err) ||
-        json_number(fr, "width", file, &w, err) || json_number(fr, "height", file, &h, err) ||
-        json_copy(fr, "exact", file, ex, sizeof ex, err) || json_copy(fr, "phash", file, ph, sizeof ph, err))
+    if (read_number(fr, "t_s", file, 0, 1e7, &t, err) ||
+        read_string(fr, "file", file, out->file, sizeof out->file, err) ||
+        read_whole(fr, "width", file, 1, 16384, &w, err) || read_whole(fr, "height", file, 1, 16384, &h, err) ||
+        read_string(fr, "exact", file, ex, sizeof ex, err) || read_string(fr, "phash", file, ph, sizeof ph, err))
         return -1;
     out->t_s = t;
     out->width = (int)w;
     out->height = (int)h;
     if (gs_exact_hash_parse(ex, &out->exact) || gs_phash_parse(ph, &out->phash))
-        return gs_error_set(err, GS_ERR_INPUT, file, fr->line, "frames", "malformed hash '%s' / '%s'", ex, ph);
+        return gs_error_set(err, GS_ERR_INPUT, file, 0, "frames", "malformed hash '%s' / '%s'", ex, ph);
     return 0;
 }
 
-static int read_frames(const gs_ynode *root, const char *file, gs_golden_baseline *b, gs_error *err)
+static int read_frames(json_t *root, const char *file, gs_golden_baseline *b, gs_error *err)
 {
-    const gs_ynode *frames = gs_ytree_get(root, "frames");
-    if (!frames || frames->kind != GS_YNODE_SEQ || frames->n < 1 || frames->n > GS_GOLDEN_MAX_FRAMES)
-        return gs_error_set(err, GS_ERR_INPUT, file, frames ? frames->line : 0, "frames",
-                            "must be a list of 1 to %d frames", GS_GOLDEN_MAX_FRAMES);
-    for (int i = 0; i < frames->n; i++)
-        if (read_frame(frames->items[i], file, &b->frames[i], err)) return -1;
-    b->nframes = frames->n;
+    json_t *frames = json_object_get(root, "frames");
+    size_t n = json_array_size(frames);
+    if (!json_is_array(frames) || n < 1 || n > GS_GOLDEN_MAX_FRAMES)
+        return gs_error_set(err, GS_ERR_INPUT, file, 0, "frames", "must be a list of 1 to %d frames",
+                            GS_GOLDEN_MAX_FRAMES);
+    for (size_t i = 0; i < n; i++) {
+        json_t *fr = json_array_get(frames, i);
+        if (!json_is_object(fr))
+            return gs_error_set(err, GS_ERR_INPUT, file, 0, "frames", "frame %zu is not an object", i + 1);
+        if (read_frame(fr, file, &b->frames[i], err)) return -1;
+    }
+    b->nframes = (int)n;
     return 0;
 }
 
 int gs_golden_baseline_load(gs_golden_baseline *b, const char *path, gs_error *err)
 {
     memset(b, 0, sizeof *b);
-    gs_ynode *root = gs_ytree_load_file(path, err);
-    if (!root) return -1;
+    json_error_t je;
+    json_t *root = json_load_file(path, JSON_REJECT_DUPLICATES | JSON_DECODE_INT_AS_REAL, &je);
+    if (!root) return gs_error_set(err, GS_ERR_INPUT, path, je.line > 0 ? je.line : 0, NULL, "%s", je.text);
     int rc = read_identity(root, path, &b->id, err) || read_tolerance(root, path, &b->tol, err) ||
                      read_frames(root, path, b, err)
                  ? -1
                  : 0;
-    gs_ytree_free(root);
+    json_decref(root);
     return rc;
 }
 

@@ -1,8 +1,9 @@
 /* golden_baseline: a case's baseline.json, what its frames looked like when
  * they were accepted: the renderer identity, per frame the time, size,
  * exact hash and perceptual hash (next to the reference PNG), and the
- * tolerances of the cross-identity path. Read with libyaml, written by
- * hand so that the file stays short and diffable. */
+ * tolerances of the cross-identity path. Read with jansson (numbers
+ * range-checked: bad input, not a frame failure), written by hand so that
+ * the file stays short and diffable. */
 #ifndef GS_GOLDEN_BASELINE_H
 #define GS_GOLDEN_BASELINE_H
 

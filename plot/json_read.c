@@ -1,308 +1,107 @@
-/* json_read: recursive-descent JSON parser; see json_read.h. Strict on
+/* json_read: summary.json and the like read with jansson, then copied into
+ * the small gs_json tree the plot code walks; see json_read.h. Strict on
  * purpose: a summary.json that is not valid JSON is a broken run folder, and
- * saying so early beats plotting half of it. */
+ * saying so early beats plotting half of it. Integers are decoded as reals
+ * (a uint64 seed would overflow jansson's json_int_t). */
+#define _POSIX_C_SOURCE 200809L
 #include "json_read.h"
 
 #include <errno.h>
+#include <jansson.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define JSON_DEPTH_MAX 64
+#define JSON_MAX_BYTES (64L << 20) /* summary.json is a few KB */
 
-typedef struct json_parser {
-    const char *p, *end;
-    const char *file;
-    int line;
-    gs_error *err;
-} json_parser;
-
-static int fail(json_parser *ps, const char *what)
+static char *dup_bytes(const char *s, size_t n)
 {
-    return gs_error_set(ps->err, GS_ERR_INPUT, ps->file, ps->line, NULL, "invalid JSON: %s", what);
+    char *d = malloc(n + 1);
+    if (!d) return NULL;
+    memcpy(d, s, n);
+    d[n] = '\0';
+    return d;
 }
 
-static void skip_ws(json_parser *ps)
+/* Copies j into v; -1 (v partly filled, freed by the caller) on failure. */
+static int convert(const json_t *j, gs_json *v, int depth, const char *file, gs_error *err)
 {
-    while (ps->p < ps->end) {
-        char c = *ps->p;
-        if (c == '\n')
-            ps->line++;
-        else if (c != ' ' && c != '\t' && c != '\r')
-            return;
-        ps->p++;
-    }
-}
-
-static int parse_value(json_parser *ps, gs_json *v, int depth);
-
-static void put_utf8(char *buf, size_t *n, unsigned cp)
-{
-    if (cp < 0x80)
-        buf[(*n)++] = (char)cp;
-    else if (cp < 0x800) {
-        buf[(*n)++] = (char)(0xC0 | (cp >> 6));
-        buf[(*n)++] = (char)(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-        buf[(*n)++] = (char)(0xE0 | (cp >> 12));
-        buf[(*n)++] = (char)(0x80 | ((cp >> 6) & 0x3F));
-        buf[(*n)++] = (char)(0x80 | (cp & 0x3F));
-    } else {
-        buf[(*n)++] = (char)(0xF0 | (cp >> 18));
-        buf[(*n)++] = (char)(0x80 | ((cp >> 12) & 0x3F));
-        buf[(*n)++] = (char)(0x80 | ((cp >> 6) & 0x3F));
-        buf[(*n)++] = (char)(0x80 | (cp & 0x3F));
-    }
-}
-
-static int hex4(json_parser *ps, unsigned *out)
-{
-    if (ps->end - ps->p < 4) return fail(ps, "short \\u escape");
-    unsigned v = 0;
-    for (int i = 0; i < 4; i++) {
-        char c = *ps->p++;
-        v <<= 4;
-        if (c >= '0' && c <= '9')
-            v |= (unsigned)(c - '0');
-        else if (c >= 'a' && c <= 'f')
-            v |= (unsigned)(c - 'a' + 10);
-        else if (c >= 'A' && c <= 'F')
-            v |= (unsigned)(c - 'A' + 10);
-        else
-            return fail(ps, "bad hex digit in \\u escape");
-    }
-    *out = v;
-    return 0;
-}
-
-static int parse_escape(json_parser *ps, char *buf, size_t *n)
-{
-    if (ps->p >= ps->end) return fail(ps, "unterminated string");
-    char c = *ps->p++;
-    switch (c) {
-        case '"':
-            buf[(*n)++] = '"';
+    memset(v, 0, sizeof *v);
+    if (depth > JSON_DEPTH_MAX)
+        return gs_error_set(err, GS_ERR_INPUT, file, 0, NULL, "invalid JSON: nested more than %d levels",
+                            JSON_DEPTH_MAX);
+    switch (json_typeof(j)) {
+        case JSON_NULL:
+            v->type = GS_JSON_NULL;
             return 0;
-        case '\\':
-            buf[(*n)++] = '\\';
+        case JSON_TRUE:
+            v->type = GS_JSON_TRUE;
             return 0;
-        case '/':
-            buf[(*n)++] = '/';
+        case JSON_FALSE:
+            v->type = GS_JSON_FALSE;
             return 0;
-        case 'b':
-            buf[(*n)++] = '\b';
+        case JSON_INTEGER:
+        case JSON_REAL:
+            v->type = GS_JSON_NUMBER;
+            v->number = json_number_value(j);
+            if (!isfinite(v->number))
+                return gs_error_set(err, GS_ERR_INPUT, file, 0, NULL, "invalid JSON: a number out of range");
             return 0;
-        case 'f':
-            buf[(*n)++] = '\f';
-            return 0;
-        case 'n':
-            buf[(*n)++] = '\n';
-            return 0;
-        case 'r':
-            buf[(*n)++] = '\r';
-            return 0;
-        case 't':
-            buf[(*n)++] = '\t';
-            return 0;
-        case 'u':
-            break;
-        default:
-            return fail(ps, "unknown escape in string");
-    }
-    unsigned cp;
-    if (hex4(ps, &cp)) return -1;
-    if (cp >= 0xD800 && cp < 0xDC00) {
-        unsigned lo;
-        if (ps->end - ps->p < 2 || ps->p[0] != '\\' || ps->p[1] != 'u')
-            return fail(ps, "unpaired surrogate in \\u escape");
-        ps->p += 2;
-        if (hex4(ps, &lo)) return -1;
-        if (lo < 0xDC00 || lo > 0xDFFF) return fail(ps, "unpaired surrogate in \\u escape");
-        cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-    } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
-        return fail(ps, "unpaired surrogate in \\u escape");
-    }
-    put_utf8(buf, n, cp);
-    return 0;
-}
-
-/* The escaped form is never shorter than the decoded one, so the raw length
- * bounds the buffer. */
-static int parse_string(json_parser *ps, char **out)
-{
-    ps->p++; /* opening quote */
-    const char *q = ps->p;
-    while (q < ps->end && *q != '"') q += (*q == '\\') ? 2 : 1;
-    if (q >= ps->end) return fail(ps, "unterminated string");
-    char *buf = malloc((size_t)(q - ps->p) + 1);
-    if (!buf) return fail(ps, "out of memory");
-    size_t n = 0;
-    while (*ps->p != '"') {
-        unsigned char c = (unsigned char)*ps->p;
-        if (c < 0x20) {
-            free(buf);
-            return fail(ps, "control character in string");
-        }
-        ps->p++;
-        if (c == '\\') {
-            if (parse_escape(ps, buf, &n)) {
-                free(buf);
-                return -1;
-            }
-        } else {
-            buf[n++] = (char)c;
-        }
-    }
-    ps->p++;
-    buf[n] = '\0';
-    *out = buf;
-    return 0;
-}
-
-static int parse_number(json_parser *ps, gs_json *v)
-{
-    const char *s = ps->p;
-    if (s < ps->end && *s == '-') s++;
-    if (s >= ps->end) return fail(ps, "bad number");
-    if (*s == '0')
-        s++;
-    else if (*s >= '1' && *s <= '9')
-        while (s < ps->end && *s >= '0' && *s <= '9') s++;
-    else
-        return fail(ps, "bad number");
-    if (s < ps->end && *s == '.') {
-        s++;
-        if (s >= ps->end || *s < '0' || *s > '9') return fail(ps, "bad number");
-        while (s < ps->end && *s >= '0' && *s <= '9') s++;
-    }
-    if (s < ps->end && (*s == 'e' || *s == 'E')) {
-        s++;
-        if (s < ps->end && (*s == '+' || *s == '-')) s++;
-        if (s >= ps->end || *s < '0' || *s > '9') return fail(ps, "bad number");
-        while (s < ps->end && *s >= '0' && *s <= '9') s++;
-    }
-    char tmp[64];
-    size_t len = (size_t)(s - ps->p);
-    if (len >= sizeof tmp) return fail(ps, "number too long");
-    memcpy(tmp, ps->p, len);
-    tmp[len] = '\0';
-    errno = 0;
-    v->type = GS_JSON_NUMBER;
-    v->number = strtod(tmp, NULL);
-    ps->p = s;
-    return 0;
-}
-
-static int parse_literal(json_parser *ps, const char *word, gs_json_type type, gs_json *v)
-{
-    size_t len = strlen(word);
-    if ((size_t)(ps->end - ps->p) < len || memcmp(ps->p, word, len) != 0) return fail(ps, "unexpected character");
-    ps->p += len;
-    v->type = type;
-    return 0;
-}
-
-/* Appends a slot to an array/object; returns it zeroed. */
-static gs_json *grow(json_parser *ps, gs_json *v, int *cap)
-{
-    if (v->n == *cap) {
-        int nc = *cap ? 2 * *cap : 8;
-        gs_json *items = realloc(v->items, (size_t)nc * sizeof *items);
-        if (!items) {
-            fail(ps, "out of memory");
-            return NULL;
-        }
-        v->items = items;
-        if (v->type == GS_JSON_OBJECT) {
-            char **keys = realloc(v->keys, (size_t)nc * sizeof *keys);
-            if (!keys) {
-                fail(ps, "out of memory");
-                return NULL;
-            }
-            v->keys = keys;
-        }
-        *cap = nc;
-    }
-    gs_json *slot = &v->items[v->n];
-    memset(slot, 0, sizeof *slot);
-    if (v->type == GS_JSON_OBJECT) v->keys[v->n] = NULL;
-    v->n++;
-    return slot;
-}
-
-static int parse_container(json_parser *ps, gs_json *v, int depth, int object)
-{
-    char close = object ? '}' : ']';
-    v->type = object ? GS_JSON_OBJECT : GS_JSON_ARRAY;
-    int cap = 0;
-    ps->p++;
-    skip_ws(ps);
-    if (ps->p < ps->end && *ps->p == close) {
-        ps->p++;
-        return 0;
-    }
-    for (;;) {
-        skip_ws(ps);
-        gs_json *slot = grow(ps, v, &cap);
-        if (!slot) return -1;
-        if (object) {
-            if (ps->p >= ps->end || *ps->p != '"') return fail(ps, "expected a string key");
-            if (parse_string(ps, &v->keys[v->n - 1])) return -1;
-            skip_ws(ps);
-            if (ps->p >= ps->end || *ps->p != ':') return fail(ps, "expected ':' after key");
-            ps->p++;
-            skip_ws(ps);
-        }
-        if (parse_value(ps, slot, depth + 1)) return -1;
-        skip_ws(ps);
-        if (ps->p >= ps->end) return fail(ps, object ? "unterminated object" : "unterminated array");
-        if (*ps->p == ',') {
-            ps->p++;
-            continue;
-        }
-        if (*ps->p == close) {
-            ps->p++;
-            return 0;
-        }
-        return fail(ps, object ? "expected ',' or '}'" : "expected ',' or ']'");
-    }
-}
-
-static int parse_value(json_parser *ps, gs_json *v, int depth)
-{
-    if (depth > JSON_DEPTH_MAX) return fail(ps, "nested too deeply");
-    skip_ws(ps);
-    if (ps->p >= ps->end) return fail(ps, "unexpected end of input");
-    switch (*ps->p) {
-        case '{':
-            return parse_container(ps, v, depth, 1);
-        case '[':
-            return parse_container(ps, v, depth, 0);
-        case '"':
+        case JSON_STRING:
             v->type = GS_JSON_STRING;
-            return parse_string(ps, &v->string);
-        case 't':
-            return parse_literal(ps, "true", GS_JSON_TRUE, v);
-        case 'f':
-            return parse_literal(ps, "false", GS_JSON_FALSE, v);
-        case 'n':
-            return parse_literal(ps, "null", GS_JSON_NULL, v);
-        default:
-            return parse_number(ps, v);
+            if (memchr(json_string_value(j), '\0', json_string_length(j)))
+                return gs_error_set(err, GS_ERR_INPUT, file, 0, NULL, "invalid JSON: \\u0000 in a string");
+            v->string = dup_bytes(json_string_value(j), json_string_length(j));
+            return v->string ? 0 : gs_error_set(err, GS_ERR_INTERNAL, file, 0, NULL, "out of memory");
+        case JSON_ARRAY: {
+            v->type = GS_JSON_ARRAY;
+            size_t n = json_array_size(j);
+            if (n > 100000000) return gs_error_set(err, GS_ERR_INPUT, file, 0, NULL, "invalid JSON: array too long");
+            v->items = calloc(n ? n : 1, sizeof *v->items);
+            if (!v->items) return gs_error_set(err, GS_ERR_INTERNAL, file, 0, NULL, "out of memory");
+            for (size_t i = 0; i < n; i++) {
+                v->n = (int)i + 1;
+                if (convert(json_array_get(j, i), &v->items[i], depth + 1, file, err)) return -1;
+            }
+            v->n = (int)n;
+            return 0;
+        }
+        case JSON_OBJECT: {
+            v->type = GS_JSON_OBJECT;
+            size_t n = json_object_size(j), i = 0;
+            v->items = calloc(n ? n : 1, sizeof *v->items);
+            v->keys = calloc(n ? n : 1, sizeof *v->keys);
+            if (!v->items || !v->keys) return gs_error_set(err, GS_ERR_INTERNAL, file, 0, NULL, "out of memory");
+            const char *key;
+            json_t *val;
+            /* jansson keeps insertion order (since 2.8): the file's order. */
+            json_object_foreach((json_t *)j, key, val)
+            {
+                v->n = (int)i + 1;
+                v->keys[i] = strdup(key);
+                if (!v->keys[i]) return gs_error_set(err, GS_ERR_INTERNAL, file, 0, NULL, "out of memory");
+                if (convert(val, &v->items[i], depth + 1, file, err)) return -1;
+                i++;
+            }
+            v->n = (int)i;
+            return 0;
+        }
     }
+    return gs_error_set(err, GS_ERR_INPUT, file, 0, NULL, "invalid JSON");
 }
 
 int gs_json_parse(const char *text, size_t len, const char *file, gs_json *out, gs_error *err)
 {
-    json_parser ps = {text, text + len, file, 1, err};
     memset(out, 0, sizeof *out);
-    if (parse_value(&ps, out, 0) == 0) {
-        skip_ws(&ps);
-        if (ps.p == ps.end) return 0;
-        fail(&ps, "trailing characters after the value");
-    }
-    gs_json_free(out);
-    return -1;
+    json_error_t je;
+    json_t *j = json_loadb(text, len, JSON_DECODE_ANY | JSON_REJECT_DUPLICATES | JSON_DECODE_INT_AS_REAL, &je);
+    if (!j) return gs_error_set(err, GS_ERR_INPUT, file, je.line > 0 ? je.line : 1, NULL, "invalid JSON: %s", je.text);
+    int rc = convert(j, out, 0, file, err);
+    json_decref(j);
+    if (rc) gs_json_free(out);
+    return rc;
 }
 
 int gs_json_load(const char *path, gs_json *out, gs_error *err)
@@ -314,12 +113,17 @@ int gs_json_load(const char *path, gs_json *out, gs_error *err)
     size_t n = 0, cap = 0;
     for (;;) {
         if (n == cap) {
+            if (cap >= (size_t)JSON_MAX_BYTES) {
+                free(buf);
+                fclose(f);
+                return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "larger than %ld MiB", JSON_MAX_BYTES >> 20);
+            }
             cap = cap ? 2 * cap : 65536;
             char *nb = realloc(buf, cap);
             if (!nb) {
                 free(buf);
                 fclose(f);
-                return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "out of memory");
+                return gs_error_set(err, GS_ERR_INTERNAL, path, 0, NULL, "out of memory");
             }
             buf = nb;
         }
@@ -327,11 +131,11 @@ int gs_json_load(const char *path, gs_json *out, gs_error *err)
         n += got;
         if (got == 0) break;
     }
-    int bad = ferror(f);
+    int bad = ferror(f), e = errno;
     fclose(f);
     if (bad) {
         free(buf);
-        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error");
+        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "read error: %s", strerror(e));
     }
     int rc = gs_json_parse(buf, n, path, out, err);
     free(buf);

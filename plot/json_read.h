@@ -1,4 +1,4 @@
-/* json_read: a small strict JSON reader (RFC 8259) into a tree, enough for
+/* json_read: strict JSON (RFC 8259, read by jansson) into a small tree, for
  * the summary.json files glidesim writes: objects, arrays, numbers, strings,
  * true/false/null. Errors name the line. */
 #ifndef GS_JSON_READ_H

@@ -27,3 +27,13 @@ if(TARGET gs_imgcheck AND TARGET gs_render)
   gs_add_test(test_imgcheck_golden SOURCES test_imgcheck_golden.c LIBS gs_imgcheck
               LABELS golden NO_SANITIZE)
 endif()
+
+# baseline.json through jansson, numbers range-checked (no rendering).
+if(TARGET gs_imgcheck AND TARGET gs_render)
+  gs_add_test(test_golden_baseline
+              SOURCES test_golden_baseline.c scene_test_util.c ${PROJECT_SOURCE_DIR}/app/golden_baseline.c
+                      ${PROJECT_SOURCE_DIR}/app/golden_case.c ${PROJECT_SOURCE_DIR}/app/golden_identity.c
+                      ${PROJECT_SOURCE_DIR}/app/atomic_file.c
+              LIBS gs_scene gs_imgcheck gs_render gs_sim)
+  target_include_directories(test_golden_baseline PRIVATE ${PROJECT_SOURCE_DIR}/app)
+endif()
