@@ -89,6 +89,7 @@ static const gs_key_spec SCENE_KEYS[] = {
     ENUM("sea.second_order", sim.loads.drift, DRIFT_MODES),
     {"sea.diffraction", GS_KEY_BOOL_OFF, SOFF(sim.loads.diffraction_off), 0, 0, 0, 0, 0, NULL},
     PATH("sea.rao_file", rao_file),
+    NUM("sea.rao_length_scale_m", rao_length_scale_m, 0, 1e4, OPEN_LO),
     {"sea.foil_orbital_velocity", GS_KEY_BOOL, SOFF(sim.loads.foil_orbital_velocity), 0, 0, 0, 0, 0, NULL},
 
     SECTION("current"),
@@ -360,11 +361,14 @@ static int load_vehicle(gs_scene *sc, const gs_ynode *root, gs_error *err)
 
 static int load_rao(gs_scene *sc, const gs_ynode *root, gs_error *err)
 {
+    if (!(sc->rao_length_scale_m > 0)) sc->rao_length_scale_m = 1.0; /* summary.json shows the value used */
     if (!sc->rao_file[0]) return 0;
     gs_file_ref ref;
     gs_file_ref_set(&ref, gs_ytree_find(root, "sea.rao_file"), "sea.rao_file", sc->rao_file);
     if (gs_file_ref_check_readable(&ref, "WAMIT file", err)) return -1;
-    if (gs_rao_data_load_wamit(&sc->rao, sc->rao_file, 1.0, err)) {
+    /* WAMIT's nondimensional forces are F / (rho g A ULEN^2), moments
+     * F / (rho g A ULEN^3): the file does not say its ULEN, the scene does. */
+    if (gs_rao_data_load_wamit(&sc->rao, sc->rao_file, sc->rao_length_scale_m, err)) {
         if (err) err->kind = GS_ERR_INPUT;
         gs_file_ref_annotate(&ref, err);
         return -1;

@@ -50,11 +50,12 @@ typedef struct gs_scene {
     gs_sim_desc sim; /* defaults resolved */
     gs_render_settings render;
     gs_fatigue_settings fatigue;
-    char vehicle_file[512]; /* resolved path of the vehicle YAML */
-    char rao_file[512];     /* "" -> built-in RAOs */
-    char polar_file[512];   /* "" -> built-in NACA0012 polar */
-    gs_rao_data rao;        /* loaded when rao_file is set; sim.loads.rao points here
-                             * (so a copied gs_scene still points at the original) */
+    char vehicle_file[512];    /* resolved path of the vehicle YAML */
+    char rao_file[512];        /* "" -> built-in RAOs */
+    double rao_length_scale_m; /* WAMIT ULEN of rao_file (0 -> 1) */
+    char polar_file[512];      /* "" -> built-in NACA0012 polar */
+    gs_rao_data rao;           /* loaded when rao_file is set; sim.loads.rao points here
+                                * (so a copied gs_scene still points at the original) */
     int rao_loaded;
 } gs_scene;
 

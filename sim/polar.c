@@ -80,6 +80,12 @@ int gs_polar_load_csv(gs_polar *p, const char *path, gs_error *err)
     int lineno = 0, header = 0;
     while (fgets(line, sizeof line, f)) {
         lineno++;
+        /* A longer line would be read in pieces, each counted as a line. */
+        if (!strchr(line, '\n') && !feof(f)) {
+            fclose(f);
+            return gs_error_set(err, GS_ERR_INPUT, path, lineno, NULL, "line longer than %d characters",
+                                (int)sizeof line - 1);
+        }
         const char *s = line;
         while (*s == ' ' || *s == '\t') s++;
         if (*s == '#' || *s == '\n' || *s == '\r' || *s == '\0') continue;

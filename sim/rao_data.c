@@ -39,6 +39,8 @@ int gs_rao_data_load_wamit(gs_rao_data *d, const char *path, double ulen_m, gs_e
     int lineno = 0, cap = 0;
     while (fgets(line, sizeof line, f)) {
         lineno++;
+        /* A longer line would be read in pieces, each counted as a line. */
+        if (!strchr(line, '\n') && !feof(f)) return bad(d, path, lineno, f, err, "line longer than 1023 characters");
         char *s = line;
         while (*s == ' ' || *s == '\t') s++;
         if (*s == '\0' || *s == '\n' || *s == '\r') continue;

@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 #include <cmocka.h>
 
 #include "constants.h"
@@ -117,12 +118,30 @@ static void test_wamit_bad_file(void **state)
     assert_int_equal(gs_rao_data_load_wamit(&d, "no/such/file.3", 1.0, &err), -1);
 }
 
+/* A 2,000-character line is an error at its own line, and does not shift
+ * the numbering (it used to be read as two lines). */
+static void test_wamit_long_line(void **state)
+{
+    (void)state;
+    const char *path = "test_rao_long.3";
+    FILE *f = fopen(path, "w");
+    fprintf(f, "6.0 0 3 1 0 1 0\n6.0 0 3 1 0 1 0");
+    for (int i = 0; i < 2000; i++) fputc(' ', f);
+    fprintf(f, "\n");
+    fclose(f);
+    gs_rao_data d;
+    gs_error err;
+    assert_int_equal(gs_rao_data_load_wamit(&d, path, 1.0, &err), -1);
+    assert_int_equal(err.line, 2);
+    assert_non_null(strstr(err.message, "longer than 1023"));
+    remove(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_long_wave_limits),
-        cmocka_unit_test(test_notes_table_values),
-        cmocka_unit_test(test_wamit_conventions),
+        cmocka_unit_test(test_long_wave_limits),  cmocka_unit_test(test_notes_table_values),
+        cmocka_unit_test(test_wamit_conventions), cmocka_unit_test(test_wamit_long_line),
         cmocka_unit_test(test_wamit_bad_file),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
