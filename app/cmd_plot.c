@@ -1,5 +1,6 @@
 /* cmd_plot: `glidesim plot RUN_DIR... --figure NAME -o FILE` - one
  * journal-style figure from one or more run folders (plot/plot.h). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -141,6 +142,25 @@ static int parse_args(int argc, char **argv, plot_args *a)
     }
     if (!a->out) return bad("%s", "-o FILE is required");
     if (a->n_labels > a->n_dirs) return bad("%s", "more --label options than run folders");
+    /* --size and --dpi are each in range, but a PNG of both may not be:
+     * cairo's image surfaces stop at 32767 pixels a side, and the pixels
+     * are held in memory (4 bytes each). Checked here, before any work. */
+    size_t ol = strlen(a->out);
+    if (ol >= 4 && !strcmp(a->out + ol - 4, ".png")) {
+        double w_mm = a->file.width_mm > 0 ? a->file.width_mm : 160,
+               h_mm = a->file.height_mm > 0 ? a->file.height_mm : 100;
+        double dpi = a->file.dpi > 0 ? a->file.dpi : 200;
+        double wpx = w_mm / 25.4 * dpi, hpx = h_mm / 25.4 * dpi, side = wpx > hpx ? wpx : hpx;
+        const double max_side = 32767, max_pixels = 268435456.0; /* 1 GiB of ARGB */
+        if (side > max_side || wpx * hpx > max_pixels) {
+            double dpi_side = max_side / (side / dpi), dpi_area = dpi * sqrt(max_pixels / (wpx * hpx));
+            fprintf(stderr,
+                    "glidesim plot: --size %gx%g mm at --dpi %g is a %.0fx%.0f pixel PNG; at most 32767 pixels a "
+                    "side and 268 million pixels: use --dpi %.0f or less for this size (or SVG/PDF)\n",
+                    w_mm, h_mm, dpi, wpx, hpx, floor(dpi_side < dpi_area ? dpi_side : dpi_area));
+            return 2;
+        }
+    }
     return 0;
 }
 

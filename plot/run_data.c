@@ -242,6 +242,14 @@ static int read_summary(gs_run_data *run, const char *path, gs_error *err)
     if (gs_json_load(path, &run->summary, err)) return -1;
     if (run->summary.type != GS_JSON_OBJECT)
         return gs_error_set(err, GS_ERR_INPUT, path, 1, NULL, "expected a JSON object");
+    /* A run's summary.json counts the rows of its timeseries.csv: fewer
+     * rows is a truncated (or foreign) CSV, not a shorter run to plot. */
+    double samples = gs_json_get_number(&run->summary, "samples", -1);
+    if (samples >= 0 && samples != (double)run->n)
+        return gs_error_set(err, GS_ERR_INPUT, path, 0, "samples",
+                            "says the run has %.0f rows, but timeseries.csv has %zu: the CSV is truncated or from "
+                            "another run",
+                            samples, run->n);
     const gs_json *hd = gs_json_get(&run->summary, "heading");
     run->sf_mae_deg = gs_json_get_number(hd, "sf_mae_deg", NAN);
     run->sg_mae_deg = gs_json_get_number(hd, "sg_mae_deg", NAN);

@@ -25,17 +25,29 @@ static int fvec_push(fvec *v, const float *x, int k)
     return 0;
 }
 
-/* "12//7", "12/3/7" or "12": position and normal indices (1-based, 0 = none). */
+/* One index: 1-based, at most OBJ_INDEX_MAX (a huge one would overflow the
+ * int it goes into and the index arithmetic); -1 if not one. */
+#define OBJ_INDEX_MAX 100000000L
+static int parse_index(const char *s, char **end, int *out)
+{
+    long v = strtol(s, end, 10);
+    if (*end == s) return -1;
+    if (v < 0 || v > OBJ_INDEX_MAX) v = -1; /* negative (relative) indices are not in the subset */
+    *out = (int)v;
+    return 0;
+}
+
+/* "12//7", "12/3/7" or "12": position and normal indices (1-based, 0 = none;
+ * -1 = out of range, refused by emit). */
 static int parse_corner(const char *tok, int *vi, int *ni)
 {
     char *end;
-    *vi = (int)strtol(tok, &end, 10);
     *ni = 0;
-    if (end == tok) return -1;
+    if (parse_index(tok, &end, vi)) return -1;
     if (*end == '/') {
         end++;
         if (*end != '/') strtol(end, &end, 10);
-        if (*end == '/') *ni = (int)strtol(end + 1, &end, 10);
+        if (*end == '/' && parse_index(end + 1, &end, ni)) *ni = -1;
     }
     return 0;
 }
@@ -43,9 +55,9 @@ static int parse_corner(const char *tok, int *vi, int *ni)
 static int emit(fvec *out, const fvec *pos, const fvec *nrm, int vi, int ni)
 {
     float v[6] = {0, 0, 0, 0, 0, 1};
-    if (vi < 1 || vi * 3 > pos->n || ni < 0 || ni * 3 > nrm->n) return -1;
-    memcpy(v, pos->a + (vi - 1) * 3, sizeof(float) * 3);
-    if (ni > 0) memcpy(v + 3, nrm->a + (ni - 1) * 3, sizeof(float) * 3);
+    if (vi < 1 || (long long)vi * 3 > (long long)pos->n || ni < 0 || (long long)ni * 3 > (long long)nrm->n) return -1;
+    memcpy(v, pos->a + (size_t)(vi - 1) * 3, sizeof(float) * 3);
+    if (ni > 0) memcpy(v + 3, nrm->a + (size_t)(ni - 1) * 3, sizeof(float) * 3);
     return fvec_push(out, v, 6);
 }
 

@@ -190,6 +190,16 @@ static void test_bad_options(void **state)
     free(msg);
     assert_int_equal(run_plot(f, &msg, 8, f->run_a, "--figure", "heading", "-o", out, "--dpi", "-3"), 2);
     free(msg);
+    /* each within its documented limits, together beyond what a PNG may be
+     * (32767 px a side, 2^28 pixels): refused up front with the largest dpi
+     * that fits, 500 mm at 832 dpi being 16378 px a side, 2.68e8 pixels */
+    char png[700];
+    snprintf(png, sizeof png, "%s/big.png", f->tmp);
+    assert_int_equal(
+        run_plot(f, &msg, 10, f->run_a, "--figure", "heading", "-o", png, "--size", "500x500", "--dpi", "2400"), 2);
+    assert_non_null(strstr(msg, "47244x47244 pixel PNG"));
+    assert_non_null(strstr(msg, "--dpi 832 or less"));
+    free(msg);
     assert_int_equal(run_plot(f, &msg, 8, f->run_a, "--figure", "heading", "-o", out, "--time", "50:10"), 2);
     assert_non_null(strstr(msg, "--time"));
     free(msg);

@@ -162,6 +162,15 @@ static void test_missing_files(void **state)
     assert_int_equal(gs_run_data_load(&r, dir, &err), -1);
     assert_string_equal(err.file, path);
     assert_int_equal(err.line, 3);
+
+    /* summary.json counts more rows than the CSV has: truncated, refused */
+    f = fopen(path, "w");
+    fputs("{\"seed\": 1, \"samples\": 999999}\n", f);
+    fclose(f);
+    memset(&err, 0, sizeof err);
+    assert_int_equal(gs_run_data_load(&r, dir, &err), -1);
+    assert_string_equal(err.key, "samples");
+    assert_non_null(strstr(err.message, "truncated"));
     fixture_rm_rf(tmp);
     free(tmp);
 }

@@ -150,6 +150,10 @@ static void test_writer_nonfinite_and_escapes(void **state)
     gs_json_number(&j, -INFINITY);
     gs_json_key(&j, "text");
     gs_json_string(&j, "tab\there \"q\" back\\slash\nnew\x01");
+    /* a Latin-1 file name (0xe9), a lone continuation byte and a surrogate
+     * encoded in UTF-8 are not UTF-8: U+FFFD each; real UTF-8 passes */
+    gs_json_key(&j, "latin1");
+    gs_json_string(&j, "sc\xe9ne \x80 \xed\xa0\x80 caf\xc3\xa9");
     gs_json_key(&j, "empty_list");
     gs_json_array_begin(&j);
     gs_json_array_end(&j);
@@ -164,6 +168,8 @@ static void test_writer_nonfinite_and_escapes(void **state)
     fclose(f);
     assert_int_equal(python_check(path, "assert d[\"nan\"] is None and d[\"inf\"] is None\n"
                                         "assert d[\"text\"] == \"tab\\there \\\"q\\\" back\\\\slash\\nnew\\x01\"\n"
+                                        "assert d[\"latin1\"] == \"sc\\ufffdne \\ufffd \\ufffd\\ufffd\\ufffd "
+                                        "caf\\u00e9\"\n"
                                         "assert d[\"empty_list\"] == []\n"
                                         "assert d[\"list\"] == [0.1, 2**64 - 1, False, None]\n"),
                      0);
