@@ -1,6 +1,10 @@
-/* gl_context_egl: the EGL backend. Surfaceless platform first (Mesa, no X,
- * no DRM node needed); failing that, the device platform, trying each device
- * until one initialises (how headless NVIDIA machines are reached). */
+/* gl_context_egl: the EGL backend. A hardware device first when the machine
+ * has one (device platform: any device without EGL_MESA_device_software,
+ * e.g. a headless NVIDIA or a DRM render node), then the surfaceless
+ * platform (Mesa's llvmpipe, no X, no DRM node needed), then any device at
+ * all. The GL_RENDERER of the context made is what the run's log and the
+ * golden identity report, so a GPU is never mistaken for llvmpipe. */
+#include <string.h>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <stdlib.h>
@@ -12,24 +16,43 @@ typedef struct egl_impl {
     EGLContext ctx;
 } egl_impl;
 
+/* A device is software when it says so (Mesa's llvmpipe device). */
+static int device_is_software(EGLDeviceEXT dev)
+{
+    PFNEGLQUERYDEVICESTRINGEXTPROC query_string =
+        (PFNEGLQUERYDEVICESTRINGEXTPROC)eglGetProcAddress("eglQueryDeviceStringEXT");
+    const char *ext = query_string ? query_string(dev, EGL_EXTENSIONS) : NULL;
+    return ext && strstr(ext, "EGL_MESA_device_software") != NULL;
+}
+
+/* The first device of the wanted kind that initialises (Mesa may list
+ * render nodes it cannot use, so each is tried). */
+static EGLDisplay open_device(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display, int hardware_only)
+{
+    PFNEGLQUERYDEVICESEXTPROC query_devices = (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
+    if (!query_devices) return EGL_NO_DISPLAY;
+    EGLDeviceEXT devices[16];
+    EGLint n = 0, major, minor;
+    if (!query_devices(16, devices, &n)) return EGL_NO_DISPLAY;
+    for (EGLint i = 0; i < n; i++) {
+        if (hardware_only && device_is_software(devices[i])) continue;
+        EGLDisplay dpy = get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], NULL);
+        if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) return dpy;
+    }
+    return EGL_NO_DISPLAY;
+}
+
 static EGLDisplay open_display(void)
 {
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_display =
         (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
     if (!get_display) return EGL_NO_DISPLAY;
+    EGLDisplay dpy = open_device(get_display, 1);
+    if (dpy != EGL_NO_DISPLAY) return dpy;
     EGLint major, minor;
-    EGLDisplay dpy = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+    dpy = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
     if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) return dpy;
-    PFNEGLQUERYDEVICESEXTPROC query_devices = (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
-    if (!query_devices) return EGL_NO_DISPLAY;
-    EGLDeviceEXT devices[16];
-    EGLint n = 0;
-    if (!query_devices(16, devices, &n)) return EGL_NO_DISPLAY;
-    for (EGLint i = 0; i < n; i++) {
-        dpy = get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], NULL);
-        if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) return dpy;
-    }
-    return EGL_NO_DISPLAY;
+    return open_device(get_display, 0);
 }
 
 void *gs_gl_egl_make(gs_error *err)
