@@ -105,13 +105,16 @@ int gs_cable_events_find(const gs_cable_record *r, const gs_cable_events_setting
         if (e->open) break;
         /* the re-tensioning: largest end tension until the next slack or the window's end */
         double t_last_slack = r->step_t_s[k - 1];
-        size_t best = k;
+        size_t best = k, last = k;
         double best_v = -1;
         for (size_t j = k; j < n && r->tension_min_n[j] > 0 && r->step_t_s[j] - t_last_slack <= window; j++) {
             double v = fmax(r->tension_top_n[j], r->tension_bottom_n[j]);
             if (v > best_v) best_v = v, best = j;
+            last = j;
         }
-        if (best_v > out->snap_threshold_n) {
+        /* a snap peaks and falls inside the window; tension still rising at
+         * its end is a gradual re-tensioning, not a snap */
+        if (best_v > out->snap_threshold_n && (best < last || last + 1 == n)) {
             gs_snap_event *sn = &out->snaps[out->n_snaps++];
             sn->t_s = r->step_t_s[best];
             sn->peak_n = best_v;

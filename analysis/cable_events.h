@@ -4,7 +4,9 @@
  * the first step with the whole cable taut again. A snap is the re-tensioning
  * that follows: the largest end tension in the window after the slack ends
  * (until the next slack, at most snap_window_s), counted as a snap when it
- * exceeds snap_threshold_n. The default threshold is twice the mean top
+ * exceeds snap_threshold_n and falls again inside the window (a tension
+ * still rising at the window's end is a gradual re-tensioning, which a slack
+ * cable that straightens sideways shows). The default threshold is twice the mean top
  * tension: a load applied suddenly to an elastic line peaks at twice its
  * static value, so a peak beyond that is tension the cable picks up from the
  * bodies' momentum, not from the weight it carries. */

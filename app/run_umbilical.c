@@ -15,6 +15,7 @@ gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc)
     s.tn.m = sc->fatigue.tn_m;
     s.tn.k = sc->fatigue.tn_k; /* NaN: from the run */
     s.tn.break_load_n = sc->fatigue.break_load_n;
+    s.bending_stiffness_n_m2 = sc->sim.vehicle.umbilical.bending_stiffness_n_m2;
     return s;
 }
 

@@ -124,6 +124,27 @@ static void test_events(void **state)
     gs_cable_record_free(&r);
 }
 
+/* Slack, then a tension that climbs steadily for 2 s past the threshold:
+ * a gradual re-tensioning (still rising when the 1 s window ends), no snap. */
+static void test_gradual_is_no_snap(void **state)
+{
+    (void)state;
+    gs_cable_record r;
+    gs_cable_record_init(&r, 2, 7.0);
+    for (int k = 1; k <= 600; k++) {
+        double t = 0.01 * k, v = 200.0;
+        if (t >= 1.0 - 1e-9 && t < 2.0 - 1e-9) v = 0;
+        if (t >= 2.0 - 1e-9 && t < 4.0) v = 1500.0 * (t - 1.99);
+        assert_int_equal(gs_cable_record_push_step(&r, t, v, v, v), 0);
+    }
+    gs_cable_events e;
+    assert_int_equal(gs_cable_events_find(&r, NULL, &e), 0);
+    assert_int_equal(e.n_slack, 1);
+    assert_int_equal(e.n_snaps, 0);
+    gs_cable_events_free(&e);
+    gs_cable_record_free(&r);
+}
+
 /* Nodes on a circle of radius 3 m: every interior node gives 3 m. */
 static void test_bend_radius(void **state)
 {
@@ -194,8 +215,8 @@ static void test_summary(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_tn_closed_form), cmocka_unit_test(test_tn_default), cmocka_unit_test(test_events),
-        cmocka_unit_test(test_bend_radius),    cmocka_unit_test(test_summary),
+        cmocka_unit_test(test_tn_closed_form),     cmocka_unit_test(test_tn_default),  cmocka_unit_test(test_events),
+        cmocka_unit_test(test_gradual_is_no_snap), cmocka_unit_test(test_bend_radius), cmocka_unit_test(test_summary),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
