@@ -29,12 +29,32 @@
 #include "run_umbilical.h"
 #include "validation.h"
 
-enum { SC_LONG = 0, SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D, SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D, SC_COUNT };
+enum {
+    SC_LONG = 0,
+    SC_TURN_A,
+    SC_TURN_B,
+    SC_TURN_C,
+    SC_TURN_D,
+    SC_HEAD_A,
+    SC_HEAD_B,
+    SC_HEAD_C,
+    SC_HEAD_D,
+    SC_TURN_A_LUMPED, /* turning A and B again with the lumped-mass cable, for the umbilical section */
+    SC_TURN_B_LUMPED,
+    SC_COUNT
+};
 
 static const char *const SCENES[SC_COUNT] = {
-    "longitudinal_A", "turning_A", "turning_B", "turning_C", "turning_D",
-    "heading_A",      "heading_B", "heading_C", "heading_D",
+    "longitudinal_A", "turning_A", "turning_B", "turning_C", "turning_D", "heading_A",
+    "heading_B",      "heading_C", "heading_D", "turning_A", "turning_B",
 };
+/* The run folders (runs/NAME) and the --set each run adds to its scene. */
+static const char *const RUN_NAMES[SC_COUNT] = {
+    "longitudinal_A", "turning_A", "turning_B", "turning_C",        "turning_D",        "heading_A",
+    "heading_B",      "heading_C", "heading_D", "turning_A_lumped", "turning_B_lumped",
+};
+static const char *const RUN_SET[SC_COUNT] = {
+    [SC_TURN_A_LUMPED] = "vehicle.umbilical.model=lumped", [SC_TURN_B_LUMPED] = "vehicle.umbilical.model=lumped"};
 
 /* One figure of the report: which runs, which figure, and the paper's
  * figure it regenerates (0: none, an extra of ours). */
@@ -52,6 +72,7 @@ typedef struct report_fig {
 
 #define TURN4 {SC_TURN_A, SC_TURN_B, SC_TURN_C, SC_TURN_D}, 4
 #define HEAD4 {SC_HEAD_A, SC_HEAD_B, SC_HEAD_C, SC_HEAD_D}, 4
+#define UMB4  {SC_TURN_A, SC_TURN_B, SC_TURN_A_LUMPED, SC_TURN_B_LUMPED}, 4
 
 static const report_fig FIGS[] = {
     {"fig07_vertical",
@@ -142,16 +163,11 @@ static const report_fig FIGS[] = {
      0},
     {"tension_turning", GS_FIG_TENSION, TURN4, GS_PLOT_BODY_BOTH, 0, "Umbilical tension during the turning runs.",
      "Snap loads grow with wave height.", 0},
-    /* the umbilical section (paper_fig -1): the cable record of the turning runs */
-    {"umbilical_range",
-     GS_FIG_UMBILICAL_RANGE,
-     {SC_TURN_A, SC_TURN_B},
-     2,
-     GS_PLOT_BODY_BOTH,
-     -1,
-     "Umbilical range graph, turning A and B: minimum, mean and maximum tension along the cable.",
-     "The spring has one segment (a point at L/2); the squares are the ends' maxima at every step, "
-     "which the 10 Hz frames cut.",
+    /* the umbilical section (paper_fig -1): the cable records of the turning runs, spring and lumped */
+    {"umbilical_range", GS_FIG_UMBILICAL_RANGE, UMB4, GS_PLOT_BODY_BOTH, -1,
+     "Umbilical range graph, turning A and B, spring and lumped: minimum, mean and maximum tension along the cable.",
+     "The spring has one segment (a point at L/2); the squares are the ends' maxima at every step, which the 10 Hz "
+     "frames cut.",
      0},
     {"umbilical_kymograph_B",
      GS_FIG_UMBILICAL_KYMOGRAPH,
@@ -159,8 +175,17 @@ static const report_fig FIGS[] = {
      1,
      GS_PLOT_BODY_BOTH,
      -1,
-     "Umbilical kymograph, turning B: tension along the cable against time; slack grey, snaps marked.",
+     "Umbilical kymograph, turning B, spring: tension along the cable against time; slack grey, snaps marked.",
      "At Hs 1.25 m the spring is slack about 40 % of the time and snaps back on most waves.",
+     0},
+    {"umbilical_kymograph_B_lumped",
+     GS_FIG_UMBILICAL_KYMOGRAPH,
+     {SC_TURN_B_LUMPED},
+     1,
+     GS_PLOT_BODY_BOTH,
+     -1,
+     "Umbilical kymograph, turning B, lumped-mass cable (20 segments).",
+     "Slack starts near the glider end and the cable re-tensions along its length; far fewer snaps than the spring.",
      0},
     {"umbilical_shape_B",
      GS_FIG_UMBILICAL_SHAPE,
@@ -168,27 +193,24 @@ static const report_fig FIGS[] = {
      1,
      GS_PLOT_BODY_BOTH,
      -1,
-     "Umbilical shape in its vertical plane at five instants, turning B.",
+     "Umbilical shape in its vertical plane at five instants, turning B, spring.",
      "The spring is a straight line between the body centres; a slack spring is shorter than 7 m.",
      0},
-    {"tension_exceedance",
-     GS_FIG_TENSION_EXCEEDANCE,
-     {SC_TURN_A, SC_TURN_B},
-     2,
+    {"umbilical_shape_B_lumped",
+     GS_FIG_UMBILICAL_SHAPE,
+     {SC_TURN_B_LUMPED},
+     1,
      GS_PLOT_BODY_BOTH,
      -1,
+     "Umbilical shape in its vertical plane at five instants, turning B, lumped-mass cable.",
+     "The simulated shape: sag and bow where the spring draws a straight line.",
+     0},
+    {"tension_exceedance", GS_FIG_TENSION_EXCEEDANCE, UMB4, GS_PLOT_BODY_BOTH, -1,
      "Exceedance of the top tension's peaks with the fitted Weibull to the 3-h most probable maximum.",
-     "A Weibull shape below 2 (Rayleigh) is the heavy tail of snapping; the 3-h value extrapolates it.",
-     0},
-    {"rainflow",
-     GS_FIG_RAINFLOW,
-     {SC_TURN_A, SC_TURN_B},
-     2,
-     GS_PLOT_BODY_BOTH,
-     -1,
+     "A Weibull shape below 2 (Rayleigh) is the heavy tail of snapping; the 3-h value extrapolates it.", 0},
+    {"rainflow", GS_FIG_RAINFLOW, UMB4, GS_PLOT_BODY_BOTH, -1,
      "Rainflow (ASTM E1049) histogram of the top tension's ranges, cycles per hour.",
-     "The few large snap ranges carry the fatigue damage (T-N slope m = 4.09).",
-     0},
+     "The few large snap ranges carry the fatigue damage (T-N slope m = 4.09).", 0},
 };
 #define N_FIGS ((int)(sizeof FIGS / sizeof FIGS[0]))
 
@@ -257,15 +279,16 @@ static int run_scene(report *r, int k, gs_error *err)
 {
     char path[1200], dir[1600];
     snprintf(path, sizeof path, "%s/%s.yaml", r->scene_dir, SCENES[k]);
-    snprintf(dir, sizeof dir, "%s/runs/%s", r->out, SCENES[k]);
+    snprintf(dir, sizeof dir, "%s/runs/%s", r->out, RUN_NAMES[k]);
     gs_scene sc;
-    if (gs_scene_load(&sc, path, NULL, 0, err)) return -1;
+    const char *sets[1] = {RUN_SET[k]};
+    if (gs_scene_load(&sc, path, sets, RUN_SET[k] ? 1 : 0, err)) return -1;
     int rc = gs_make_dirs(dir, err);
     gs_sim *sim = rc ? NULL : gs_sim_make(&sc.sim, err);
     if (!sim) rc = -1;
     if (rc == 0) {
         char label[200];
-        snprintf(label, sizeof label, "report: run %d/%d %s", k + 1, SC_COUNT, SCENES[k]);
+        snprintf(label, sizeof label, "report: run %d/%d %s", k + 1, SC_COUNT, RUN_NAMES[k]);
         gs_progress_desc pd = {.label = label, .unit = "s", .total = sc.sim.duration_s, .quiet = r->quiet};
         gs_progress prog = gs_progress_make(&pd);
         gs_record rec;
@@ -303,6 +326,12 @@ static int draw_figure(report *r, const report_fig *fg, gs_error *err)
         runs[i] = &r->runs[k];
         /* the paper's condition letter; the longitudinal run has only A */
         labels[i] = COND_LABEL[k == SC_LONG ? 0 : (k - SC_TURN_A) % 4];
+        /* the umbilical figures set the two cable models side by side */
+        if (gs_plot_figure_needs_cable(fg->figure))
+            labels[i] = k == SC_TURN_A          ? "A, spring"
+                        : k == SC_TURN_B        ? "B, spring"
+                        : k == SC_TURN_A_LUMPED ? "A, lumped"
+                                                : "B, lumped";
     }
     gs_plot_desc d = {
         .figure = fg->figure,
@@ -475,10 +504,11 @@ static void html_runs(FILE *f, const report *r)
         fprintf(f,
                 "<tr><td class=\"l\"><a href=\"runs/%s/summary.json\">%s</a></td><td>%.0f</td><td>%.2f</td>"
                 "<td>%.3f</td><td>%.3f</td><td>%.3f</td><td>%.1f</td><td>%.1f</td><td>%.3f</td></tr>\n",
-                SCENES[k], SCENES[k], gs_json_get_number(s, "seed", NAN), gs_json_get_number(s, "hs_target_m", NAN),
-                gs_json_get_number(s, "hs_realised_m", NAN), gs_json_get_number(s, "sg_speed_mean_m_s", NAN),
-                gs_json_get_number(s, "sf_speed_mean_m_s", NAN), gs_json_get_number(u, "tension_mean_n", NAN),
-                gs_json_get_number(u, "tension_max_n", NAN), gs_json_get_number(u, "slack_fraction", NAN));
+                RUN_NAMES[k], RUN_NAMES[k], gs_json_get_number(s, "seed", NAN),
+                gs_json_get_number(s, "hs_target_m", NAN), gs_json_get_number(s, "hs_realised_m", NAN),
+                gs_json_get_number(s, "sg_speed_mean_m_s", NAN), gs_json_get_number(s, "sf_speed_mean_m_s", NAN),
+                gs_json_get_number(u, "tension_mean_n", NAN), gs_json_get_number(u, "tension_max_n", NAN),
+                gs_json_get_number(u, "slack_fraction", NAN));
     }
     fprintf(f, "</table>\n");
 }
@@ -487,25 +517,25 @@ static void html_runs(FILE *f, const report *r)
  * block), beside the umbilical figures. */
 static void html_umbilical(FILE *f, const report *r)
 {
-    fprintf(f, "<p class=\"note\">The paper's spring umbilical (two nodes: the body centres), seed 1, "
-               "200 s. Slack: some segment without tension; snap: the re-tensioning after slack, counted when it "
+    fprintf(f, "<p class=\"note\">The paper's spring umbilical (two nodes: the body centres) against the "
+               "lumped-mass cable (<code>vehicle.umbilical.model: lumped</code>, its defaults), seed 1, 200 s. Slack: "
+               "some segment without tension; snap: the re-tensioning after slack, counted when it "
                "peaks above twice the mean top tension; 3-h MPM: Weibull fit of the top tension's peaks; fatigue: "
                "API RP 2SK wire-rope T&ndash;N curve, break load 21.2 kN (docs/model.md &sect;14). "
-               "<code>glidesim umbilical runs/turning_A runs/turning_B</code> prints the same. The lumped-mass "
-               "cable is not in this report yet.</p>\n");
+               "<code>glidesim umbilical runs/turning_B runs/turning_B_lumped</code> prints the same.</p>\n");
     fprintf(f, "<table>\n<tr><th class=\"l\">scene</th><th>model</th><th>slack (%% of steps)</th>"
                "<th>slack events</th><th>longest (s)</th><th>snaps</th><th>largest snap (N)</th>"
                "<th>top mean (N)</th><th>top max (N)</th><th>3-h MPM (N)</th><th>Weibull shape</th>"
                "<th>damage per hour</th><th>years to failure</th></tr>\n");
-    static const int K[2] = {SC_TURN_A, SC_TURN_B};
-    for (int i = 0; i < 2; i++) {
+    static const int K[4] = {SC_TURN_A, SC_TURN_A_LUMPED, SC_TURN_B, SC_TURN_B_LUMPED};
+    for (int i = 0; i < 4; i++) {
         const gs_json *u = gs_json_get(&r->runs[K[i]].summary, "umbilical");
         if (!u || !gs_json_get(u, "snap_count")) continue;
         double nodes = gs_json_get_number(u, "nodes", NAN);
         fprintf(f,
                 "<tr><td class=\"l\">%s</td><td>%s</td><td>%.1f</td><td>%.0f</td><td>%.2f</td><td>%.0f</td>"
                 "<td>%.0f</td><td>%.1f</td><td>%.0f</td><td>%.0f</td><td>%.2f</td><td>%.2e</td><td>%.3g</td></tr>\n",
-                SCENES[K[i]], nodes == 2 ? "spring" : "lumped",
+                RUN_NAMES[K[i]], nodes == 2 ? "spring" : "lumped",
                 100 * gs_json_get_number(u, "slack_fraction_steps", NAN),
                 gs_json_get_number(u, "slack_event_count", NAN), gs_json_get_number(u, "slack_longest_s", NAN),
                 gs_json_get_number(u, "snap_count", NAN), gs_json_get_number(u, "snap_peak_max_n", NAN),

@@ -76,10 +76,10 @@ static void test_report_page(void **state)
         links++;
         if (p >= html + 9 && !strncmp(p - 5, "src=\"", 5)) imgs++;
     }
-    /* Figures 7-19, three extras and five umbilical figures, each shown once
+    /* Figures 7-19, three extras and seven umbilical figures, each shown once
      * and linked as SVG, PDF, PNG */
-    assert_int_equal(imgs, 21);
-    assert_int_equal(links, 21 * 4);
+    assert_int_equal(imgs, 23);
+    assert_int_equal(links, 23 * 4);
     for (int fig = 7; fig <= 19; fig++) {
         char want[64];
         snprintf(want, sizeof want, "Paper Figure %d.", fig);
