@@ -2,6 +2,8 @@
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "file_ref.h"
 
+#include "../sim/data_file.h"
+
 #include <errno.h>
 #include <limits.h>
 #include <stdio.h>
@@ -78,8 +80,13 @@ int gs_file_ref_check_readable(const gs_file_ref *ref, const char *what, gs_erro
 {
     struct stat st;
     const char *reason = NULL;
+    char kind[80];
     if (stat(ref->path, &st) == 0 && S_ISDIR(st.st_mode)) {
         reason = "it is a folder, not a file";
+    } else if ((reason = gs_data_file_not_regular(ref->path)) != NULL) {
+        /* a FIFO would block fopen below, /dev/zero never ends (issue 12) */
+        snprintf(kind, sizeof kind, "it is %s, not a regular file", reason);
+        reason = kind;
     } else {
         FILE *f = fopen(ref->path, "rb");
         if (f) {

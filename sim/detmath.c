@@ -53,10 +53,15 @@ static inline double cos_poly(double r)
 
 static inline void sincos_one(double x, double *s, double *c)
 {
-    double n = round_nearest(x * TWO_OVER_PI);
+    double t = x * TWO_OVER_PI + ROUNDER;
+    double n = t - ROUNDER;
     double r = ((x - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
     double sr = sin_poly(r), cr = cos_poly(r);
-    int q = (int)n & 3;
+    /* the quadrant n mod 4 from the low bits of t, as the vector version
+     * does: (int)n would be undefined for |x| > 3e9 or NaN (issue 12) */
+    uint64_t tb;
+    memcpy(&tb, &t, sizeof tb);
+    int q = (int)(tb & 3);
     double sv = (q & 1) ? cr : sr;
     double cv = (q & 1) ? sr : cr;
     *s = (q & 2) ? -sv : sv;
@@ -146,6 +151,7 @@ void gs_sincos_batch(int n, const double *x, double *s, double *c)
 
 static inline double exp_one(double x)
 {
+    if (x != x) return x; /* NaN: (int64_t)n below would be undefined */
     if (x < -708.0) return 0.0;
     if (x > 709.0) return 1.0 / 0.0;
     double n = round_nearest(x * INV_LN2);

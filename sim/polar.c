@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "constants.h"
+#include "data_file.h"
 
 void gs_polar_eval(const gs_polar *p, double alpha, double *cl, double *cd)
 {
@@ -73,8 +74,8 @@ static int parse_row(const char *line, double v[3])
 
 int gs_polar_load_csv(gs_polar *p, const char *path, gs_error *err)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot open polar file");
+    FILE *f = gs_data_file_open(path, NULL, err);
+    if (!f) return -1;
     memset(p, 0, sizeof *p);
     char line[512];
     int lineno = 0, header = 0;

@@ -148,6 +148,10 @@ void gs_rao_head_weights(const gs_rao_table *t, double beta, int *h0, int *h1, d
 {
     double u = beta / t->d_head_rad;
     u -= t->n_head * floor(u / t->n_head); /* [0, n_head) */
+    /* ... except for a non-finite or huge heading (a run blowing up), where
+     * the cast below would be undefined and index out of the table: use
+     * row 0; the step's blow-up check then stops the run (issue 12) */
+    if (!(u >= 0.0 && u < t->n_head)) u = 0.0;
     int h = (int)u;
     if (h >= t->n_head) h = 0;
     *h0 = h;

@@ -2,6 +2,8 @@
  * record is "PER BETA I Mod Pha Re Im" on one line, whitespace separated. */
 #include "rao_data.h"
 
+#include "data_file.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,8 +35,8 @@ int gs_rao_data_load_wamit(gs_rao_data *d, const char *path, double ulen_m, gs_e
     memset(d, 0, sizeof *d);
     snprintf(d->path, sizeof d->path, "%s", path);
     d->ulen_m = ulen_m > 0.0 ? ulen_m : 1.0;
-    FILE *f = fopen(path, "r");
-    if (!f) return gs_error_set(err, GS_ERR_INPUT, path, 0, "sea.rao_file", "cannot open WAMIT file");
+    FILE *f = gs_data_file_open(path, "sea.rao_file", err);
+    if (!f) return -1;
     char line[1024];
     int lineno = 0, cap = 0;
     while (fgets(line, sizeof line, f)) {

@@ -137,8 +137,17 @@ long gs_sim_step_count(const gs_sim *s) { return s->step; }
 int gs_sim_done(const gs_sim *s) { return s->step >= s->n_steps; }
 const gs_step_stats *gs_sim_step_stats(const gs_sim *s) { return &s->stats; }
 
+/* A stage state that is no longer finite (a blow-up inside the step) is
+ * not handed to the model, whose table lookups (RAO heading rows, polar)
+ * index with it: the derivative is NaN, the step ends NaN, and check_state
+ * reports the time and the quantity (issue 12). */
 static void rhs_adapter(void *ctx, double t, const double *y, double *dydt)
 {
+    for (int i = 0; i < GS_STATE_DIM; i++)
+        if (!isfinite(y[i])) {
+            for (int j = 0; j < GS_STATE_DIM; j++) dydt[j] = NAN;
+            return;
+        }
     gs_model_rhs((gs_model *)ctx, t, y, dydt, NULL);
 }
 
