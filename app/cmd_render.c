@@ -47,7 +47,10 @@ static const gs_cli_desc RENDER_CLI = {
                "  --set render.camera=side     (follow | side | top | underwater | umbilical)\n"
                "  --set render.layout=figure   (3D view + live trajectory, heading, tension panels)\n"
                "Frames are sampled from the simulation at the video rate; same scene and seed\n"
-               "give bit-identical frames. See docs/render.md.",
+               "give bit-identical frames. DIR holds one run (locked; files swapped in whole at\n"
+               "the end). SIGINT/SIGTERM stop at the next frame, keep the earlier run and\n"
+               "leave the frames so far in DIR/<name>.partial.mp4; exit 130/143.\n"
+               "See docs/render.md and docs/reliability.md.",
     .options = RENDER_OPTIONS,
 };
 
@@ -90,6 +93,31 @@ static int apply_options(gs_scene *sc, gs_error *err)
     return 0;
 }
 
+/* An unknown codec or preset is found now, not after the simulation. */
+static int check_encoder(const gs_scene *sc, const gs_render_desc *probe, gs_error *err)
+{
+    const gs_render_settings *rs = &sc->render;
+    gs_video_desc vd = {.width = probe->width,
+                        .height = probe->height,
+                        .fps = (int)(rs->fps > 0 ? rs->fps : 30.0),
+                        .codec = rs->codec,
+                        .crf = rs->crf,
+                        .preset = rs->preset};
+    if (gs_video_check_settings(&vd, err) == 0) return 0;
+    snprintf(err->file, sizeof err->file, "%s", sc->path);
+    return -1;
+}
+
+/* "name.mp4" -> "name.partial.mp4": the video an interrupted render leaves. */
+static void partial_name(const char *video_name, char *out, size_t size)
+{
+    size_t n = strlen(video_name);
+    if (n > 4 && !strcmp(video_name + n - 4, ".mp4"))
+        snprintf(out, size, "%.*s.partial.mp4", (int)(n - 4), video_name);
+    else
+        snprintf(out, size, "%s.partial.mp4", video_name);
+}
+
 static int render_scene(const gs_cli *cli, gs_scene *sc)
 {
     gs_error err;
@@ -111,6 +139,10 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         gs_cli_print_error(&err);
         return 2;
     }
+    if (rs->video >= 0 && check_encoder(sc, &probe, &err)) {
+        gs_cli_print_error(&err);
+        return 2;
+    }
     gs_cli_output_dir(cli, sc->name, dir, sizeof dir);
     gs_interrupt_install(); /* first: a signal from now on leaves nothing behind */
     gs_run_dir *rd = gs_run_dir_open(dir, "render", &err);
@@ -118,9 +150,15 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         gs_cli_print_error(&err);
         return 2;
     }
-    char frames[1400], video[1400];
+    /* The video is encoded as a fragmented MP4 straight into DIR, beside the
+     * earlier run, under a name that says partial: playable whatever stops
+     * the render, even SIGKILL. A finished render remuxes it into the normal
+     * MP4 of the new run; the swap then removes it with the earlier run. */
+    char frames[1400], video[1400], partial[1400], partial_file[320];
     gs_run_dir_path(rd, "frames", frames, sizeof frames);
     gs_run_dir_path(rd, video_name, video, sizeof video);
+    partial_name(video_name, partial_file, sizeof partial_file);
+    gs_run_dir_final_path(rd, partial_file, partial, sizeof partial);
     if (rs->png_every > 0 && gs_make_dirs(frames, &err)) {
         gs_cli_print_error(&err);
         gs_run_dir_abort(rd);
@@ -135,7 +173,8 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     gs_render_run_desc d = {.sim = &sc->sim,
                             .settings = rs,
                             .title = sc->name,
-                            .video_path = rs->video >= 0 ? video : NULL,
+                            .video_path = rs->video >= 0 ? partial : NULL,
+                            .video_fragmented = 1,
                             .png_dir = rs->png_every > 0 ? frames : NULL,
                             .png_every = rs->png_every,
                             .progress = on_frame,
@@ -152,8 +191,14 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         char at[64];
         snprintf(at, sizeof at, "frame %ld of %ld", res.frames, total);
         gs_interrupt_report(dir, at);
+        if (d.video_path && res.frames > 0)
+            fprintf(stderr, "glidesim: the %ld frames rendered are in %s (playable, not a finished run)\n", res.frames,
+                    partial);
+        else if (d.video_path)
+            unlink(partial);
         return gs_interrupt_exit_status();
     }
+    if (rc == 0 && d.video_path) rc = gs_video_remux_faststart(partial, video, &err);
     if (rc == 0) {
         gs_metrics m;
         gs_metrics_compute(&rec, &sc->sim, &m);

@@ -213,7 +213,8 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
                         .fps = fps,
                         .codec = d->settings->codec,
                         .crf = d->settings->crf,
-                        .preset = d->settings->preset};
+                        .preset = d->settings->preset,
+                        .fragmented = d->video_fragmented};
     gs_frame_queue_desc qd = {.width = frame_w, .height = frame_h, .video = d->video_path ? &vd : NULL};
     uint8_t *rgba = malloc((size_t)frame_w * (size_t)frame_h * 4);
     uint8_t *view = fig ? malloc((size_t)rd.width * (size_t)rd.height * 4) : rgba;
@@ -240,9 +241,11 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     gs_cable_frame_init(&cable);
     gs_cable_frame_init(&cable_next);
     if (rc == 0 && nframes > 0) rc = stepper_sample_at(&st, t0, &s, &cable, err);
+    int stopped = 0;
     for (long k = 0; rc == 0 && k < nframes; k++) {
         if (d->stop && d->stop()) {
             rc = gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "interrupted");
+            stopped = 1;
             break;
         }
         int more = k + 1 < nframes;
@@ -271,7 +274,8 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     gs_cable_track_free(&st.cable);
     gs_error qerr;
     memset(&qerr, 0, sizeof qerr);
-    if (gs_frame_queue_finish(q, rc != 0, &qerr) != 0 && rc == 0) {
+    /* stopped: the frames so far are encoded and the video finished */
+    if (gs_frame_queue_finish(q, rc != 0 && !stopped, &qerr) != 0 && rc == 0) {
         *err = qerr;
         rc = -1;
     }

@@ -29,6 +29,7 @@ typedef struct gs_render_run_desc {
     const gs_render_settings *settings;
     const char *title;      /* HUD title (scene name) */
     const char *video_path; /* NULL: no video */
+    int video_fragmented;   /* 1: video_path is written as fragmented MP4 (video_writer.h) */
     const char *png_dir;    /* NULL: no PNGs; else frames go to png_dir/frame_NNNNNN.png */
     int png_every;          /* every k-th frame (1 = all) */
     gs_render_progress_fn progress;

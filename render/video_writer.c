@@ -25,6 +25,7 @@ struct gs_video_writer {
     char path[1024], tmp[1100];
     char codec[32];
     int header_written;
+    int fragmented;
 };
 
 static int av_fail(gs_error *err, const char *path, const char *what, int code)
@@ -114,8 +115,10 @@ gs_video_writer *gs_video_writer_open(const gs_video_desc *d, gs_error *err)
     }
     w->width = d->width;
     w->height = d->height;
+    w->fragmented = d->fragmented;
     snprintf(w->path, sizeof w->path, "%s", d->path);
-    snprintf(w->tmp, sizeof w->tmp, "%s.tmp", d->path);
+    /* a fragmented file is written under its own name: it is valid throughout */
+    snprintf(w->tmp, sizeof w->tmp, d->fragmented ? "%s" : "%s.tmp", d->path);
     const AVCodec *codec = pick_encoder(d->codec, w->codec, sizeof w->codec);
     if (!codec) {
         gs_error_set(err, GS_ERR_INPUT, "", 0, "render.codec", "no video encoder named '%s'", d->codec);
@@ -157,7 +160,11 @@ gs_video_writer *gs_video_writer_open(const gs_video_desc *d, gs_error *err)
         goto fail;
     }
     AVDictionary *opts = NULL;
-    av_dict_set(&opts, "movflags", "+faststart", 0);
+    /* fragmented: an empty moov up front and a moof+mdat at every keyframe
+     * and at least every 0.5 s, so the file as it stands is always playable
+     * and a kill loses at most the last half second */
+    av_dict_set(&opts, "movflags", d->fragmented ? "+frag_keyframe+empty_moov+default_base_moof" : "+faststart", 0);
+    if (d->fragmented) av_dict_set(&opts, "frag_duration", "500000", 0);
     rc = avformat_write_header(w->oc, &opts);
     av_dict_free(&opts);
     if (rc < 0) {
@@ -188,6 +195,8 @@ static int encode(gs_video_writer *w, AVFrame *f, gs_error *err)
         w->pkt->stream_index = w->st->index;
         rc = av_interleaved_write_frame(w->oc, w->pkt);
         if (rc < 0) return av_fail(err, w->path, "cannot write video", rc);
+        /* a finished fragment goes to the file now, not when the buffer fills */
+        if (w->fragmented) avio_flush(w->oc->pb);
     }
 }
 
@@ -214,7 +223,7 @@ int gs_video_writer_close(gs_video_writer *w, int abort, gs_error *err)
     if (w->oc->pb) avio_closep(&w->oc->pb);
     if (abort || rc != 0)
         remove(w->tmp);
-    else if (rename(w->tmp, w->path) != 0)
+    else if (!w->fragmented && rename(w->tmp, w->path) != 0)
         rc = gs_error_set(err, GS_ERR_IO, w->path, 0, "", "cannot rename %s into place", w->tmp);
     destroy(w);
     return rc;
@@ -226,4 +235,99 @@ int gs_video_codec_available(const char *name)
 {
     char used[32];
     return pick_encoder(name, used, sizeof used) != NULL;
+}
+
+int gs_video_remux_faststart(const char *src, const char *dst, gs_error *err)
+{
+    char tmp[1100];
+    snprintf(tmp, sizeof tmp, "%s.tmp", dst);
+    AVFormatContext *in = NULL, *out = NULL;
+    AVPacket *pkt = av_packet_alloc();
+    int rc = pkt ? avformat_open_input(&in, src, NULL, NULL) : AVERROR(ENOMEM);
+    if (rc >= 0) rc = avformat_find_stream_info(in, NULL);
+    if (rc >= 0) rc = avformat_alloc_output_context2(&out, NULL, "mp4", tmp);
+    for (unsigned i = 0; rc >= 0 && i < in->nb_streams; i++) {
+        AVStream *os = avformat_new_stream(out, NULL);
+        if (!os) {
+            rc = AVERROR(ENOMEM);
+            break;
+        }
+        rc = avcodec_parameters_copy(os->codecpar, in->streams[i]->codecpar);
+        os->codecpar->codec_tag = 0;
+        os->time_base = in->streams[i]->time_base;
+        os->avg_frame_rate = in->streams[i]->avg_frame_rate;
+    }
+    int opened = 0;
+    if (rc >= 0 && (rc = avio_open(&out->pb, tmp, AVIO_FLAG_WRITE)) >= 0) opened = 1;
+    if (rc >= 0) {
+        AVDictionary *opts = NULL;
+        av_dict_set(&opts, "movflags", "+faststart", 0);
+        rc = avformat_write_header(out, &opts);
+        av_dict_free(&opts);
+    }
+    while (rc >= 0) {
+        int r = av_read_frame(in, pkt);
+        if (r == AVERROR_EOF) break;
+        if ((rc = r) < 0) break;
+        AVStream *is = in->streams[pkt->stream_index], *os = out->streams[pkt->stream_index];
+        /* a fragmented file without an edit list starts its pts at the
+         * encoder delay: back to 0, so the finished file matches a direct
+         * encode (the muxer writes the edit list for the negative dts) */
+        if (is->start_time != AV_NOPTS_VALUE) {
+            if (pkt->pts != AV_NOPTS_VALUE) pkt->pts -= is->start_time;
+            if (pkt->dts != AV_NOPTS_VALUE) pkt->dts -= is->start_time;
+        }
+        av_packet_rescale_ts(pkt, is->time_base, os->time_base);
+        pkt->pos = -1;
+        rc = av_interleaved_write_frame(out, pkt);
+        av_packet_unref(pkt);
+    }
+    if (rc >= 0) rc = av_write_trailer(out);
+    if (opened) avio_closep(&out->pb);
+    avformat_free_context(out);
+    avformat_close_input(&in);
+    av_packet_free(&pkt);
+    if (rc < 0) {
+        remove(tmp);
+        return av_fail(err, dst, "cannot write the finished MP4", rc);
+    }
+    if (rename(tmp, dst) != 0) {
+        remove(tmp);
+        return gs_error_set(err, GS_ERR_IO, dst, 0, "", "cannot rename %s into place", tmp);
+    }
+    return 0;
+}
+
+int gs_video_check_settings(const gs_video_desc *d, gs_error *err)
+{
+    char used[32];
+    const AVCodec *codec = pick_encoder(d->codec, used, sizeof used);
+    if (!codec) return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.codec", "no video encoder named '%s'", d->codec);
+    /* the probe's own complaints (x264's "invalid preset") would repeat
+     * the message below */
+    int level = av_log_get_level();
+    av_log_set_level(AV_LOG_QUIET);
+    int has_preset = d->preset && d->preset[0];
+    for (int attempt = 0; attempt < 2; attempt++) {
+        gs_video_writer w;
+        memset(&w, 0, sizeof w);
+        w.oc = avformat_alloc_context(); /* setup_codec reads the muxer flags */
+        if (w.oc) w.oc->oformat = av_guess_format("mp4", NULL, NULL);
+        w.st = w.oc ? avformat_new_stream(w.oc, NULL) : NULL;
+        gs_video_desc probe = *d;
+        if (attempt == 1) probe.preset = NULL;
+        gs_error e;
+        int rc = w.st && w.oc->oformat ? setup_codec(&w, &probe, codec, &e) : -1;
+        avcodec_free_context(&w.c);
+        avformat_free_context(w.oc);
+        if (rc == 0) av_log_set_level(level);
+        if (rc == 0 && attempt == 0) return 0;
+        if (rc == 0) /* fine without the preset: the preset is the fault */
+            return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.preset", "'%s': not a preset of %s", d->preset, used);
+        if (!has_preset) break;
+    }
+    av_log_set_level(level);
+    return gs_error_set(err, GS_ERR_INPUT, "", 0, "render.codec",
+                        "the %s encoder refuses these settings (%d x %d at %d fps, crf %d)", used, d->width, d->height,
+                        d->fps, d->crf);
 }

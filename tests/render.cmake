@@ -31,4 +31,9 @@ if(TARGET gs_render)
               SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_video_keys.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
               LIBS gs_render NO_SANITIZE)
   add_dependencies(test_render_video_keys glidesim)
+  # the render's run folder: names, re-render, concurrent renders, signals
+  gs_add_test(test_render_folder
+              SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_folder.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
+              LIBS PkgConfig::GS_RENDER_TEST_AV NO_SANITIZE)
+  add_dependencies(test_render_folder glidesim)
 endif()
