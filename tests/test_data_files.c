@@ -23,6 +23,7 @@
 #include "../sim/constants.h"
 #include "../sim/detmath.h"
 #include "../sim/polar.h"
+#include "../sim/rao.h"
 #include "../sim/rao_data.h"
 #include "../sim/sim.h"
 #include "scene_test_util.h"
@@ -171,6 +172,34 @@ static void test_absurd_wamit_diverges_cleanly(void **state)
     unlink(path);
 }
 
+/* The heading row and weight for any relative heading: always a row of the
+ * table and a weight in [0, 1). A tiny negative heading (-1e-17 rad) used
+ * to wrap to u == n_head exactly and give weight n_head to row 1, a
+ * one-step force spike; NaN and 1e300 used to cast out of int range. */
+static void test_rao_heading_index_guarded(void **state)
+{
+    (void)state;
+    gs_rao_table t;
+    memset(&t, 0, sizeof t);
+    t.n_head = 72;
+    t.d_head_rad = 2.0 * GS_PI / 72;
+    const double betas[] = {-1e-17, -0.0, 0.0, 1e-17, -1e-300, 2.0 * GS_PI, -2.0 * GS_PI, 1e300, -1e300, NAN, INFINITY};
+    for (size_t i = 0; i < sizeof betas / sizeof betas[0]; i++) {
+        int h0 = -1, h1 = -1;
+        double w1 = -1;
+        gs_rao_head_weights(&t, betas[i], &h0, &h1, &w1);
+        if (h0 < 0 || h0 >= 72 || h1 < 0 || h1 >= 72 || !(w1 >= 0.0 && w1 < 1.0))
+            fail_msg("beta %g: rows %d, %d, weight %g", betas[i], h0, h1, w1);
+    }
+    /* and in range it interpolates: 2.5 rows along */
+    int h0, h1;
+    double w1;
+    gs_rao_head_weights(&t, 2.5 * t.d_head_rad, &h0, &h1, &w1);
+    assert_int_equal(h0, 2);
+    assert_int_equal(h1, 3);
+    assert_true(fabs(w1 - 0.5) < 1e-12);
+}
+
 static void test_detmath_takes_any_argument(void **state)
 {
     (void)state;
@@ -193,7 +222,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_devices_named_in_scene),           cmocka_unit_test(test_readers_refuse_devices),
         cmocka_unit_test(test_nul_byte_is_an_error_at_its_line), cmocka_unit_test(test_oversized_file_refused_by_size),
-        cmocka_unit_test(test_absurd_wamit_diverges_cleanly),    cmocka_unit_test(test_detmath_takes_any_argument),
+        cmocka_unit_test(test_absurd_wamit_diverges_cleanly),    cmocka_unit_test(test_rao_heading_index_guarded),
+        cmocka_unit_test(test_detmath_takes_any_argument),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -135,6 +135,7 @@ static void interrupt_render(const char *name, int sig, int expect_status)
     snprintf(csv0, sizeof csv0, "%s/timeseries.csv", dir);
     char *before = cli_read_file(csv0, NULL);
     assert_non_null(before);
+    int files0 = cli_dir_count(dir); /* what a run leaves */
 
     const char *args[] = {"render", SCENE, "-o", dir, TINY, "--set", "sim.duration_s=120", "--png", "-q", NULL};
     pid_t pid = cli_spawn(args, log);
@@ -167,13 +168,13 @@ static void interrupt_render(const char *name, int sig, int expect_status)
     if (expect_status < 1000) {
         assert_non_null(strstr(err, "stopped by SIGTERM"));
         assert_non_null(strstr(err, "demo.partial.mp4"));
-        assert_int_equal(cli_dir_count(dir), 3); /* CSV, summary, partial video */
+        assert_int_equal(cli_dir_count(dir), files0 + 1); /* the earlier run and the partial video */
     } else {                                     /* the next writer clears what the kill left beside the folder */
         const char *again[] = {"run", SCENE, "--set", "sim.duration_s=1", "-o", dir, "-q", NULL};
         r = cli_run(NULL, again);
         cli_expect_status(&r, 0);
         cli_result_free(&r);
-        assert_int_equal(cli_dir_count(dir), 2);
+        assert_int_equal(cli_dir_count(dir), files0);
         char parent[1100], stale[1300];
         snprintf(parent, sizeof parent, "%s", dir);
         *strrchr(parent, '/') = '\0';
