@@ -3,3 +3,5 @@ foreach(t detmath spectrum wave_field rk4 umbilical umbilical_record umbilical_l
   gs_add_test(test_${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c LIBS gs_sim)
 endforeach()
 gs_add_test(test_rao_lazy SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_rao_lazy.c LIBS gs_sim)
+gs_add_test(test_umbilical_convergence SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_umbilical_convergence.c LIBS gs_sim
+            NO_SANITIZE)
