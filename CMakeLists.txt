@@ -27,6 +27,8 @@ if(GLIDESIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(GLIDESIM_SANITIZE)
+  # Leak-checked builds free the font and cairo caches at exit (plot_file.c).
+  add_compile_definitions(GLIDESIM_LEAK_CHECKED=1)
   if(CMAKE_C_COMPILER_ID MATCHES "Clang")
     # clang also checks float -> int casts that overflow (GCC's undefined
     # does not), the class of bug a huge computed index is.

@@ -250,9 +250,16 @@ int gs_plot_write_with(const char *path, const gs_plot_file_desc *file, const ch
     return rc;
 }
 
+/* Freeing cairo's and fontconfig's caches at exit only matters to a leak
+ * checker, and cairo_debug_reset_static_data() asserts (abort) when any
+ * cairo object is still alive — pango may still hold one from its font
+ * map's worker thread, which made a plain `glidesim plot` abort now and
+ * then. So only the sanitizer builds, whose leak reports need it, do it. */
 void gs_plot_shutdown(void)
 {
+#ifdef GLIDESIM_LEAK_CHECKED
     pango_cairo_font_map_set_default(NULL);
     cairo_debug_reset_static_data();
     FcFini();
+#endif
 }
