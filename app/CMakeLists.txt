@@ -2,18 +2,20 @@
 # only the simulation, scenes and PNG checks built in, and two modules it
 # loads at the point of use (module.h, docs/install.md):
 #   glidesim-render.so  render, golden   (OpenGL/LLVM, FFmpeg, cairo, pango)
-#   glidesim-plot.so    plot, report, umbilical (cairo, pango)
+#   glidesim-plot.so    plot, report, umbilical (cairo, pango, netCDF to read)
+#   glidesim-netcdf.so  the umbilical.nc writer run uses (netCDF-C, HDF5)
 # All other app/*.c go into the archive gs_app; each program takes from it
 # only the objects its entry points reach, so the front end never links
 # the renderer or the plot library.
 file(GLOB GS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
-list(FILTER GS_APP_SOURCES EXCLUDE REGEX "/(main|module_render|module_plot)\\.c$")
+list(FILTER GS_APP_SOURCES EXCLUDE REGEX "/(main|module_render|module_plot|module_netcdf)\\.c$")
 add_library(gs_app STATIC ${GS_APP_SOURCES})
 target_include_directories(gs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# umbilical.nc (output_netcdf.c, cable_load.c): netCDF-C, in the front end
-# because run writes the file
+# umbilical.nc (output_netcdf.c, cable_load.c): netCDF-C, compiled here but
+# linked only into the modules that write (netcdf) or read (plot) the file
 pkg_check_modules(GS_NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
-target_link_libraries(gs_app PUBLIC gs_sweep gs_scene gs_analysis gs_sim PkgConfig::GS_NETCDF ${CMAKE_DL_LIBS})
+target_include_directories(gs_app PRIVATE $<TARGET_PROPERTY:PkgConfig::GS_NETCDF,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(gs_app PUBLIC gs_sweep gs_scene gs_analysis gs_sim ${CMAKE_DL_LIBS})
 if(TARGET gs_imgcheck)
   target_link_libraries(gs_app PUBLIC gs_imgcheck)
 endif()
@@ -44,8 +46,9 @@ function(gs_add_module name source)
   add_dependencies(glidesim glidesim_${name})
 endfunction()
 if(TARGET gs_render)
-  gs_add_module(render module_render.c gs_render gs_plot)
+  gs_add_module(render module_render.c gs_render gs_plot PkgConfig::GS_NETCDF)
 endif()
 if(TARGET gs_plot)
-  gs_add_module(plot module_plot.c gs_plot)
+  gs_add_module(plot module_plot.c gs_plot PkgConfig::GS_NETCDF)
 endif()
+gs_add_module(netcdf module_netcdf.c PkgConfig::GS_NETCDF)

@@ -17,6 +17,7 @@
 #include "progress.h"
 #include "run_dir.h"
 #include "run_outputs.h"
+#include "run_umbilical.h"
 
 static const gs_cli_desc RUN_CLI = {
     .command = "run",
@@ -57,6 +58,9 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
 {
     gs_error err;
     memset(&err, 0, sizeof err);
+    /* umbilical.nc is part of every run folder: without its writer, say so
+     * now rather than after the simulation (docs/install.md) */
+    if (gs_run_umbilical_load("run")) return 2;
     gs_sim *sim = gs_sim_make(&sc->sim, &err);
     if (!sim) {
         gs_cli_print_error(&err);

@@ -10,5 +10,5 @@ static const gs_command COMMANDS[] = {
     {"umbilical", NULL, gs_cmd_umbilical},
 };
 
-__attribute__((visibility("default"))) const gs_module glidesim_module = {GS_MODULE_ABI, GLIDESIM_VERSION, COMMANDS,
-                                                                          (int)(sizeof COMMANDS / sizeof COMMANDS[0])};
+__attribute__((visibility("default"))) const gs_module glidesim_module = {
+    GS_MODULE_ABI, GLIDESIM_VERSION, COMMANDS, (int)(sizeof COMMANDS / sizeof COMMANDS[0]), NULL};

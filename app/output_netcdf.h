@@ -22,4 +22,11 @@ typedef struct gs_netcdf_meta {
  * write removes what it made. */
 int gs_output_netcdf_write(const char *path, const gs_cable_record *r, const gs_netcdf_meta *meta, gs_error *err);
 
+/* What glidesim-netcdf.so offers (its gs_module's api; module.h): the
+ * writer lives there so that only a run writing umbilical.nc maps
+ * netCDF-C and HDF5. */
+typedef struct gs_netcdf_api {
+    int (*write)(const char *path, const gs_cable_record *r, const gs_netcdf_meta *meta, gs_error *err);
+} gs_netcdf_api;
+
 #endif

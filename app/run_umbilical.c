@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "module.h"
 #include "output_netcdf.h"
 
 gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc)
@@ -19,11 +20,25 @@ gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc)
     return s;
 }
 
+/* The writer, from the netcdf module; NULL after the loader's message. */
+static const gs_netcdf_api *netcdf_api(const char *who)
+{
+    const gs_module *m = gs_module_open("netcdf", who, "umbilical.nc is written by");
+    if (m && !m->api)
+        fprintf(stderr,
+                "glidesim: %s: the netcdf module has no writer: reinstall the program and its modules together\n", who);
+    return m ? m->api : NULL;
+}
+
+int gs_run_umbilical_load(const char *who) { return netcdf_api(who) ? 0 : -1; }
+
 int gs_run_umbilical_write(const char *nc_path, const gs_scene *sc, const gs_cable_record *cable,
                            gs_umbilical_summary *u, gs_error *err)
 {
     memset(u, 0, sizeof *u);
     if (cable->n_nodes < 2) return 0;
+    const gs_netcdf_api *nc = netcdf_api("umbilical.nc");
+    if (!nc) return gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "the netcdf module is not available");
     gs_umbilical_settings s = gs_run_umbilical_settings(sc);
     if (gs_umbilical_summarise(cable, &s, u))
         return gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "out of memory analysing the umbilical");
@@ -39,7 +54,7 @@ int gs_run_umbilical_write(const char *nc_path, const gs_scene *sc, const gs_cab
     fclose(mf);
     gs_netcdf_meta meta = {sc->sim.seed, json, sc->name,
                            sc->sim.vehicle.umbilical.model == GS_UMBILICAL_SPRING ? "spring" : "lumped"};
-    int rc = gs_output_netcdf_write(nc_path, cable, &meta, err);
+    int rc = nc->write(nc_path, cable, &meta, err);
     free(json);
     if (rc) gs_umbilical_summary_free(u);
     return rc;

@@ -11,10 +11,16 @@
 /* The analysis settings a scene asks for (fatigue: section; EI). */
 gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc);
 
+/* Loads the umbilical.nc writer (glidesim-netcdf.so, module.h) now, so a
+ * run finds it missing before simulating: 0, or -1 after a message on
+ * stderr starting with who ("run") that names the module to install. */
+int gs_run_umbilical_load(const char *who);
+
 /* When cable holds a record (n_nodes >= 2): writes it to nc_path (a run
  * folder's umbilical.nc, in its staging area) and fills u (free it with
  * gs_umbilical_summary_free); otherwise u is zero (n_nodes 0) and nothing
- * is written. 0, or -1 with err. */
+ * is written. 0, or -1 with err (the netcdf module missing: after a
+ * message on stderr). */
 int gs_run_umbilical_write(const char *nc_path, const gs_scene *sc, const gs_cable_record *cable,
                            gs_umbilical_summary *u, gs_error *err);
 

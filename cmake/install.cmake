@@ -3,11 +3,11 @@
 # and data relative to bin/glidesim, so the prefix is free and the installed
 # tree may be moved or copied:
 #   bin/glidesim
-#   lib/glidesim/glidesim-render.so, glidesim-plot.so
+#   lib/glidesim/glidesim-render.so, glidesim-plot.so, glidesim-netcdf.so
 #   share/glidesim/assets, scenes, shaders
 #   share/doc/glidesim/README.md, docs/
 install(TARGETS glidesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(module render plot)
+foreach(module render plot netcdf)
   if(TARGET glidesim_${module})
     install(TARGETS glidesim_${module} LIBRARY DESTINATION ${GLIDESIM_MODULE_INSTALL_DIR})
   endif()

@@ -1,10 +1,12 @@
-/* test_cli_modules: the front end loads the renderer and the plot library
- * only for the commands that use them (app/module.h). --help, run and hash
- * map none of OpenGL, LLVM, FFmpeg, cairo or pango (the loader's own list of
- * what it mapped, LD_DEBUG=files, so late dlopens count), while render does;
- * a copy of the program without its modules still runs scenes with the same
- * bytes out, and render/plot/golden/report then stop with exit 2 naming the
- * module to install, writing nothing; a module that does not load names the
+/* test_cli_modules: the front end loads the renderer, the plot library and
+ * the netCDF writer only for the commands that use them (app/module.h).
+ * --help and hash map none of OpenGL, LLVM, FFmpeg, cairo, pango, netCDF or
+ * HDF5, run none but netCDF/HDF5 (the loader's own list of what it mapped,
+ * LD_DEBUG=files, so late dlopens count), while render does map its own; a
+ * copy of the program with only the netcdf module still runs scenes with
+ * the same bytes out, and render/plot/golden/report then stop with exit 2
+ * naming the module to install, writing nothing; with no module at all run
+ * stops likewise before simulating; a module that does not load names the
  * Debian packages; GLIDESIM_MODULE_DIR overrides where modules are looked for. */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
@@ -24,6 +26,8 @@
 /* Libraries none of the light commands may map (sonames' stems). */
 static const char *const HEAVY[] = {"libOSMesa",   "libEGL",     "libGL",    "libLLVM",  "libavcodec",
                                     "libavformat", "libswscale", "libcairo", "libpango", "libgallium"};
+/* The netcdf module's: only a run (writing umbilical.nc) may map them. */
+static const char *const NETCDF[] = {"libnetcdf", "libhdf5", "libcurl"};
 
 #define SCENE "scenes/paper/turning_B.yaml"
 
@@ -71,11 +75,16 @@ static int mapped(const char *log, const char *stem)
     return 0;
 }
 
-static void expect_light(const char *what, const char *const *args)
+/* writes_nc: the command writes umbilical.nc, so must map netCDF, and
+ * may map what it links. */
+static void expect_light(const char *what, const char *const *args, int writes_nc)
 {
     char *log = run_logged(what, args, 0);
     for (size_t i = 0; i < sizeof HEAVY / sizeof HEAVY[0]; i++)
         if (mapped(log, HEAVY[i])) fail_msg("'%s' mapped %s", what, HEAVY[i]);
+    for (size_t i = 0; i < sizeof NETCDF / sizeof NETCDF[0] && !writes_nc; i++)
+        if (mapped(log, NETCDF[i])) fail_msg("'%s' mapped %s", what, NETCDF[i]);
+    if (writes_nc && !mapped(log, "libnetcdf")) fail_msg("'%s' wrote umbilical.nc without libnetcdf?", what);
     free(log);
 }
 
@@ -83,13 +92,13 @@ static void test_light_commands_map_no_renderer(void **state)
 {
     (void)state;
     const char *help[] = {"--help", NULL};
-    expect_light("ld_help", help);
+    expect_light("ld_help", help, 0);
     char out[1024];
     cli_fresh_dir("modules_run", out, sizeof out);
     const char *run[] = {"run", SCENE, "-q", "-o", out, "--set", "sim.duration_s=1", NULL};
-    expect_light("ld_run", run);
+    expect_light("ld_run", run, 1);
     const char *hash[] = {"hash", "tests/golden/follow_calm/frame-00.png", NULL};
-    expect_light("ld_hash", hash);
+    expect_light("ld_hash", hash, 0);
 }
 
 /* The check above can fail: render does map the renderer, and plot cairo
@@ -137,12 +146,32 @@ static void expect_same_file(const char *a_dir, const char *b_dir, const char *n
     free(b);
 }
 
+/* A folder holding only a copy of the netcdf module; its path in dir. */
+static void netcdf_only_dir(const char *real, char *dir, size_t size)
+{
+    cli_fresh_dir("modules_nc_only", dir, size);
+    char src[1100], dst[1100];
+    snprintf(src, sizeof src, "%s", real);
+    *strrchr(src, '/') = '\0';
+    strcat(src, "/glidesim-netcdf.so");
+    snprintf(dst, sizeof dst, "%s/glidesim-netcdf.so", dir);
+    size_t len;
+    char *bytes = cli_read_file(src, &len);
+    assert_non_null(bytes);
+    FILE *f = fopen(dst, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(bytes, 1, len, f), len);
+    assert_int_equal(fclose(f), 0);
+    free(bytes);
+}
+
 static void test_run_without_modules(void **state)
 {
     (void)state;
     char *real = strdup(getenv("GLIDESIM"));
-    char bare[1100], with[1024], without[1024];
+    char bare[1100], with[1024], without[1024], nc_only[1024];
     bare_copy(bare, sizeof bare);
+    netcdf_only_dir(real, nc_only, sizeof nc_only);
     cli_fresh_dir("modules_with", with, sizeof with);
     cli_fresh_dir("modules_without", without, sizeof without);
     const char *run_with[] = {"run", SCENE, "-q", "-o", with, "--set", "sim.duration_s=5", NULL};
@@ -151,12 +180,27 @@ static void test_run_without_modules(void **state)
     cli_result_free(&r);
 
     setenv("GLIDESIM", bare, 1);
+    /* no module at all: run stops before simulating, naming the netcdf
+     * module, and makes no run folder */
+    char none[1024];
+    cli_fresh_dir("modules_none", none, sizeof none);
+    rmdir(none);
+    const char *run_none[] = {"run", SCENE, "-q", "-o", none, "--set", "sim.duration_s=5", NULL};
+    r = cli_run(NULL, run_none);
+    cli_expect_status(&r, 2);
+    if (!strstr(r.err, "umbilical.nc") || !strstr(r.err, "glidesim-netcdf.so") || !strstr(r.err, "not installed"))
+        fail_msg("run without the netcdf module: %s", r.err);
+    assert_false(cli_path_exists(none));
+    cli_result_free(&r);
+
+    setenv("GLIDESIM_MODULE_DIR", nc_only, 1);
     const char *run_without[] = {"run", SCENE, "-q", "-o", without, "--set", "sim.duration_s=5", NULL};
     r = cli_run(NULL, run_without);
     cli_expect_status(&r, 0);
     cli_result_free(&r);
     expect_same_file(with, without, "timeseries.csv");
     expect_same_file(with, without, "summary.json");
+    expect_same_file(with, without, "umbilical.nc");
 
     /* each late command: exit 2, the module's file named, nothing written */
     static const char *const late[][2] = {{"render", "glidesim-render.so"},
@@ -176,6 +220,7 @@ static void test_run_without_modules(void **state)
         assert_false(cli_path_exists(out));
         cli_result_free(&r);
     }
+    unsetenv("GLIDESIM_MODULE_DIR");
     setenv("GLIDESIM", real, 1);
     free(real);
 }

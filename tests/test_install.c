@@ -129,14 +129,17 @@ static void test_deb(void **state)
     char deb[1200];
     snprintf(deb, sizeof deb, "$(ls '%s'/deb/glidesim_*.deb)", tmp);
     /* Depends computed from the program and the modules */
-    static const char *const deps[] = {"libyaml-0-2",  "libpng16-16", "libosmesa6",
-                                       "libavcodec59", "libcairo2",   "libgl1-mesa-dri"};
+    static const char *const deps[] = {"libyaml-0-2", "libpng16-16",     "libosmesa6", "libavcodec59",
+                                       "libcairo2",   "libgl1-mesa-dri", "libnetcdf19"};
     for (size_t i = 0; i < sizeof deps / sizeof deps[0]; i++)
         if (sh("dpkg-deb -f %s Depends | grep -q '%s'", deb, deps[i]))
             fail_msg("the package does not depend on %s", deps[i]);
-    static const char *const files[] = {
-        "./usr/bin/glidesim", "./usr/lib/glidesim/glidesim-render.so", "./usr/lib/glidesim/glidesim-plot.so",
-        "./usr/share/glidesim/scenes/paper/turning_B.yaml", "./usr/share/glidesim/assets/vehicles/paper_2025.yaml"};
+    static const char *const files[] = {"./usr/bin/glidesim",
+                                        "./usr/lib/glidesim/glidesim-render.so",
+                                        "./usr/lib/glidesim/glidesim-plot.so",
+                                        "./usr/lib/glidesim/glidesim-netcdf.so",
+                                        "./usr/share/glidesim/scenes/paper/turning_B.yaml",
+                                        "./usr/share/glidesim/assets/vehicles/paper_2025.yaml"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
         if (sh("dpkg-deb -c %s | grep -q ' %s$'", deb, files[i])) fail_msg("the package lacks %s", files[i]);
     /* unpacked anywhere, it runs */
