@@ -119,20 +119,26 @@ static void test_render_and_plot_map_theirs(void **state)
     free(log);
 }
 
+/* Copies the file src to dst. */
+static void copy_file(const char *src, const char *dst)
+{
+    size_t len;
+    char *bytes = cli_read_file(src, &len);
+    assert_non_null(bytes);
+    FILE *f = fopen(dst, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(bytes, 1, len, f), len);
+    assert_int_equal(fclose(f), 0);
+    free(bytes);
+}
+
 /* A copy of $GLIDESIM alone in a folder: no module beside it or in ../lib. */
 static void bare_copy(char *exe, size_t size)
 {
     char dir[1024];
     cli_fresh_dir("modules_bare", dir, sizeof dir);
     snprintf(exe, size, "%s/glidesim", dir);
-    size_t len;
-    char *bytes = cli_read_file(getenv("GLIDESIM"), &len);
-    assert_non_null(bytes);
-    FILE *f = fopen(exe, "wb");
-    assert_non_null(f);
-    assert_int_equal(fwrite(bytes, 1, len, f), len);
-    assert_int_equal(fclose(f), 0);
-    free(bytes);
+    copy_file(getenv("GLIDESIM"), exe);
     assert_int_equal(chmod(exe, 0755), 0);
 }
 
@@ -155,14 +161,7 @@ static void netcdf_only_dir(const char *real, char *dir, size_t size)
     *strrchr(src, '/') = '\0';
     strcat(src, "/glidesim-netcdf.so");
     snprintf(dst, sizeof dst, "%s/glidesim-netcdf.so", dir);
-    size_t len;
-    char *bytes = cli_read_file(src, &len);
-    assert_non_null(bytes);
-    FILE *f = fopen(dst, "wb");
-    assert_non_null(f);
-    assert_int_equal(fwrite(bytes, 1, len, f), len);
-    assert_int_equal(fclose(f), 0);
-    free(bytes);
+    copy_file(src, dst);
 }
 
 static void test_run_without_modules(void **state)
