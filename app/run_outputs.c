@@ -1,5 +1,6 @@
 /* run_outputs: see run_outputs.h. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -22,7 +23,10 @@ static int open_output(const gs_run_dir *rd, const char *name, gs_atomic_file *a
 static int commit_output(const gs_run_dir *rd, const char *name, gs_atomic_file *af, int failed, gs_error *err)
 {
     if (!failed && gs_atomic_commit(af, err) == 0) return 0;
-    if (failed) gs_error_set(err, GS_ERR_IO, "", 0, NULL, "write error");
+    /* The writer's last failing write left its reason in errno (ENOSPC on
+     * a full disk, EFBIG past a file size limit); say it. */
+    int e = errno;
+    if (failed) gs_error_set(err, GS_ERR_IO, "", 0, NULL, "cannot write: %s", e ? strerror(e) : "write error");
     gs_atomic_abort(af);
     gs_run_dir_final_path(rd, name, err->file, sizeof err->file);
     return -1;

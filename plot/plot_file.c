@@ -192,7 +192,7 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const char *title
         if (cairo_surface_write_to_png_stream(s, write_to_mem, &png) != CAIRO_STATUS_SUCCESS)
             rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cannot encode the PNG");
         else if (write_png_with_dpi(&png, fd->dpi, f))
-            rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "write error");
+            rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cannot write: %s", strerror(errno));
         free(png.data);
     }
     cairo_surface_finish(s);
@@ -200,7 +200,7 @@ static int render(file_kind kind, const gs_plot_file_desc *fd, const char *title
         rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cairo: %s", cairo_status_to_string(cairo_surface_status(s)));
     cairo_surface_destroy(s);
     if (rc == 0 && kind == KIND_SVG && write_svg_stable(&svg, f))
-        rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "write error");
+        rc = gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "cannot write: %s", strerror(errno));
     free(svg.data);
     return rc;
 }
@@ -237,7 +237,10 @@ int gs_plot_write_with(const char *path, const gs_plot_file_desc *file, const ch
         return gs_error_set(err, GS_ERR_IO, path, 0, NULL, "cannot open: %s", strerror(errno));
     }
     int rc = render(kind, &fd, title, draw, user, f, err);
-    if (fclose(f) != 0 && rc == 0) rc = gs_error_set(err, GS_ERR_IO, path, 0, NULL, "write error: %s", strerror(errno));
+    if (fclose(f) != 0 && rc == 0)
+        rc = gs_error_set(err, GS_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
+    /* an error of the drawing or encoding names the file being written */
+    if (rc && err && !err->file[0]) snprintf(err->file, sizeof err->file, "%s", path);
     /* mkstemp makes the file 0600; a figure is an ordinary document */
     if (rc == 0) {
         mode_t m = umask(0);

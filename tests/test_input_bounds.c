@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <cmocka.h>
 
 #include "../scene/scene.h"
@@ -126,9 +127,8 @@ static void test_tiny_number_is_finite(void **state)
     (void)state;
     gs_scene sc;
     gs_error err;
-    assert_int_equal(scene_test_load(&sc, "tiny",
-                                     "sim:\n  duration_s: 10\nsea:\n  hs_m: 1e-308\n  peak_period_s: 7\n", NULL,
-                                     0, &err),
+    assert_int_equal(scene_test_load(&sc, "tiny", "sim:\n  duration_s: 10\nsea:\n  hs_m: 1e-308\n  peak_period_s: 7\n",
+                                     NULL, 0, &err),
                      0);
     assert_true(sc.sim.sea.hs_m > 0 && sc.sim.sea.hs_m < 1e-307);
     gs_scene_free(&sc);
@@ -176,6 +176,28 @@ static void test_cli_refuses_run_too_big(void **state)
     assert_false(cli_path_exists(out));
 }
 
+/* A write that fails (here past a file-size limit, EFBIG, as ENOSPC on a
+ * full disk) names the file and the reason, exit 1, not a bare "write
+ * error". The shell ignores SIGXFSZ so the write fails instead of killing. */
+static void test_write_failure_names_file_and_reason(void **state)
+{
+    (void)state;
+    char dir[1024], cmd[4096], errf[1100];
+    cli_fresh_dir("write_fail", dir, sizeof dir);
+    snprintf(errf, sizeof errf, "%s/stderr.txt", dir);
+    snprintf(cmd, sizeof cmd,
+             "sh -c 'trap \"\" XFSZ; ulimit -f 16; exec \"$GLIDESIM\" run scenes/paper/turning_A.yaml "
+             "--set sim.duration_s=60 -q -o %s/out' 2> %s",
+             dir, errf);
+    int status = system(cmd);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 1);
+    char *text = cli_read_file(errf, NULL);
+    assert_non_null(text);
+    if (!strstr(text, "timeseries.csv") || !strstr(text, "File too large")) fail_msg("stderr: %s", text);
+    free(text);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -188,6 +210,7 @@ int main(void)
         cmocka_unit_test(test_tiny_number_is_finite),
         cmocka_unit_test(test_memory_estimate),
         cmocka_unit_test(test_cli_refuses_run_too_big),
+        cmocka_unit_test(test_write_failure_names_file_and_reason),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
