@@ -15,6 +15,8 @@
 #include <unistd.h>
 #include <cmocka.h>
 
+#include "cli_test_util.h"
+
 #include "../app/cable_load.h"
 #include "../app/output_netcdf.h"
 #include "../app/umbilical_nc_vars.h"
@@ -161,19 +163,6 @@ static void test_round_trip(void **state)
     gs_cable_record_free(&r);
 }
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    assert_non_null(f);
-    fseek(f, 0, SEEK_END);
-    *len = (size_t)ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc(*len + 1);
-    assert_int_equal(fread(s, 1, *len, f), *len);
-    fclose(f);
-    return s;
-}
-
 static void test_byte_identical(void **state)
 {
     (void)state;
@@ -184,7 +173,9 @@ static void test_byte_identical(void **state)
     sleep(1); /* a time stamp would differ now */
     assert_int_equal(gs_output_netcdf_write(tmp_path("b", b, sizeof b), &r, &META, NULL), 0);
     size_t la, lb;
-    char *sa = slurp(a, &la), *sb = slurp(b, &lb);
+    char *sa = cli_read_file(a, &la), *sb = cli_read_file(b, &lb);
+    assert_non_null(sa);
+    assert_non_null(sb);
     assert_int_equal(la, lb);
     assert_memory_equal(sa, sb, la);
     free(sa);

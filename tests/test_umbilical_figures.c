@@ -17,6 +17,8 @@
 #include <unistd.h>
 #include <cmocka.h>
 
+#include "cli_test_util.h"
+
 #include "cable_record.h"
 #include "figures_umbilical.h"
 #include "plot.h"
@@ -145,19 +147,6 @@ static void test_every_figure_draws(void **state)
     gs_cable_record_free(&r2);
 }
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    assert_non_null(f);
-    fseek(f, 0, SEEK_END);
-    *len = (size_t)ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc(*len + 1);
-    assert_int_equal(fread(s, 1, *len, f), *len);
-    fclose(f);
-    return s;
-}
-
 static void test_vector_files_identical(void **state)
 {
     (void)state;
@@ -178,7 +167,9 @@ static void test_vector_files_identical(void **state)
             assert_int_equal(gs_plot_write(p1, NULL, &d, &err), 0);
             assert_int_equal(gs_plot_write(p2, NULL, &d, &err), 0);
             size_t l1, l2;
-            char *s1 = slurp(p1, &l1), *s2 = slurp(p2, &l2);
+            char *s1 = cli_read_file(p1, &l1), *s2 = cli_read_file(p2, &l2);
+            assert_non_null(s1);
+            assert_non_null(s2);
             assert_int_equal(l1, l2);
             assert_memory_equal(s1, s2, l1);
             free(s1);

@@ -1,6 +1,7 @@
 # Tests of the umbilical's files and commands (issue 9): umbilical.nc read
 # back with the netCDF library.
 gs_add_test(test_output_netcdf SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_output_netcdf.c
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
             ${PROJECT_SOURCE_DIR}/app/output_netcdf.c ${PROJECT_SOURCE_DIR}/app/cable_load.c
             ${PROJECT_SOURCE_DIR}/app/umbilical_nc_vars.c LIBS gs_sim PkgConfig::GS_NETCDF)
 # the fatigue: scene section
@@ -10,7 +11,8 @@ gs_add_test(test_scene_fatigue SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_scene_fa
 gs_add_test(test_output_umbilical SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_output_umbilical.c
             ${PROJECT_SOURCE_DIR}/app/output_umbilical.c LIBS gs_analysis gs_plot gs_scene gs_sim)
 # the five cable figures
-gs_add_test(test_umbilical_figures SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_umbilical_figures.c LIBS gs_plot)
+gs_add_test(test_umbilical_figures SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_umbilical_figures.c
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c LIBS gs_plot)
 # `glidesim umbilical` as a subprocess
 gs_add_test(test_cli_umbilical SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_umbilical.c
             ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c ${PROJECT_SOURCE_DIR}/app/cable_load.c
