@@ -38,11 +38,7 @@ int gs_cable_track_record(gs_cable_track *ct, const gs_sample *now, gs_record *r
     int nn = ct->u->n_nodes;
     double *node = ct->scratch, *ten = node + 3 * nn, *strain = ten + (nn - 1);
     double t = gs_sim_time(ct->sim);
-    if (rec && stepped) {
-        gs_umbilical_tensions et;
-        gs_umbilical_tensions_get(ct->u, &now->sf, &now->sg, &et);
-        if (gs_cable_record_push_step(&rec->cable, t, et.top_n, et.bottom_n, et.min_n)) return oom(err);
-    }
+    if (rec && stepped && gs_sim_record_cable_step(ct->sim, rec)) return oom(err);
     if (!ct->has_shape && !(rec && output_step)) return 0;
     gs_umbilical_snapshot(ct->u, &now->sf, &now->sg, node, ten, strain);
     if (rec && output_step && gs_cable_record_push_frame(&rec->cable, t, node, ten, strain)) return oom(err);

@@ -252,6 +252,11 @@ static int push_cable_frame(const gs_sim *s, gs_cable_record *c)
     return rc;
 }
 
+int gs_sim_record_cable_step(const gs_sim *s, gs_record *rec)
+{
+    return gs_cable_record_push_step(&rec->cable, gs_sim_time(s), s->last.top_n, s->last.bottom_n, s->last.min_n);
+}
+
 int gs_sim_run(gs_sim *s, gs_record *rec, gs_progress_fn progress, void *user, gs_error *err)
 {
     long report_every = s->n_steps / 200 > 0 ? s->n_steps / 200 : 1;
@@ -266,7 +271,7 @@ int gs_sim_run(gs_sim *s, gs_record *rec, gs_progress_fn progress, void *user, g
         }
         if (s->step >= s->n_steps) break;
         if (gs_sim_step(s, err)) return -1;
-        if (gs_cable_record_push_step(&rec->cable, gs_sim_time(s), s->last.top_n, s->last.bottom_n, s->last.min_n))
+        if (gs_sim_record_cable_step(s, rec))
             return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for the record");
         if (progress && (s->step % report_every == 0 || s->step == s->n_steps) &&
             progress(user, gs_sim_time(s), s->desc.duration_s))

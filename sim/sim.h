@@ -71,6 +71,11 @@ const gs_step_stats *gs_sim_step_stats(const gs_sim *sim);
 /* The cable model (its node count, parameters). */
 const struct gs_umbilical *gs_sim_umbilical(const gs_sim *sim);
 
+/* Appends the last step's end tensions (top, bottom, smallest) to
+ * rec->cable, as gs_sim_run does after every step; for drivers of their
+ * own (the render pipeline). Returns 0, or -1 when out of memory. */
+int gs_sim_record_cable_step(const gs_sim *sim, gs_record *rec);
+
 /* Progress callback: return nonzero to stop the run early (it then fails). */
 typedef int (*gs_progress_fn)(void *user, double t_s, double duration_s);
 
