@@ -4,8 +4,8 @@
  * not yet finished are run, each in its own forked process (a crash or a
  * blow-up in one case cannot take the others down, and the simulator's
  * state is never shared), at most N at a time. When every case of the sweep
- * is finished the tables are merged (results.csv, timing.csv, and for a
- * scatter diagram climate.json). See docs/sweeps.md. */
+ * is finished the tables are merged (results.csv, results.nc, timing.csv,
+ * and for a scatter diagram climate.json). See docs/sweeps.md. */
 #define _DEFAULT_SOURCE
 #include <dirent.h>
 #include <errno.h>
@@ -28,8 +28,10 @@
 #include "commands.h"
 #include "progress.h"
 #include "run_dir.h"
+#include "run_umbilical.h"
 #include "sweep_case.h"
 #include "sweep_dir.h"
+#include "sweep_results_nc.h"
 
 static const char USAGE[] =
     "usage: glidesim sweep SWEEP.yaml [-o DIR] [-j N] [--shard K/N] [--retry-failed] [--check] [-q]\n"
@@ -52,7 +54,8 @@ static const char USAGE[] =
     "DIR/cases.csv (case_id, every varied key, seed, weight) is written first; each\n"
     "case's run outputs appear in DIR/cases/<id>/ only once complete. Run the same\n"
     "command again after an interruption: finished cases are kept, the rest run.\n"
-    "When every case is finished: DIR/results.csv (one row per case), DIR/timing.csv\n"
+    "When every case is finished: DIR/results.csv (one row per case), the same as\n"
+    "NetCDF in DIR/results.nc, DIR/timing.csv\n"
     "(wall times) and, for a scatter diagram, DIR/climate.json and a printed table.\n"
     "`glidesim sweep merge DIR` does that step alone (after the shards of a cluster\n"
     "job). results.csv is byte-identical however the cases were run.\n\n"
@@ -415,7 +418,11 @@ static int write_tables(const char *dir, const gs_sweep *sw, const gs_sweep_case
     rc = gs_sweep_write_text(path, csv, len, err);
     free(csv);
     if (rc) return -1;
-    if (!quiet) fprintf(stderr, "glidesim: wrote %s/results.csv (%d cases) and %s/timing.csv\n", dir, c->n, dir);
+    const gs_netcdf_api *nc = gs_netcdf_api_open("sweep", "results.nc is written by");
+    if (!nc) return gs_error_set(err, GS_ERR_IO, dir, 0, NULL, "results.nc not written: the netcdf module is missing");
+    if (gs_sweep_results_nc_write(dir, sw, c, oc, nc, err)) return -1;
+    if (!quiet)
+        fprintf(stderr, "glidesim: wrote %s/results.csv and results.nc (%d cases) and %s/timing.csv\n", dir, c->n, dir);
     gs_climate cl;
     if (gs_climate_compute(sw, c, oc, &cl)) return 0;
     snprintf(path, sizeof path, "%s/climate.json", dir);

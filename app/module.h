@@ -9,8 +9,9 @@
 
 #include "commands.h"
 
-/* Bumped when gs_module or gs_command change shape. */
-#define GS_MODULE_ABI 2
+/* Bumped when gs_module, gs_command or a module's api table (e.g.
+ * gs_netcdf_api) change shape: 3 added gs_netcdf_api.write_table. */
+#define GS_MODULE_ABI 3
 /* The one symbol a module exports. */
 #define GS_MODULE_SYMBOL "glidesim_module"
 

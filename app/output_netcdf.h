@@ -10,6 +10,7 @@
 
 #include "../sim/cable_record.h"
 #include "../sim/error.h"
+#include "output_nc_table.h"
 
 typedef struct gs_netcdf_meta {
     uint64_t seed;
@@ -23,10 +24,12 @@ typedef struct gs_netcdf_meta {
 int gs_output_netcdf_write(const char *path, const gs_cable_record *r, const gs_netcdf_meta *meta, gs_error *err);
 
 /* What glidesim-netcdf.so offers (its gs_module's api; module.h): the
- * writer lives there so that only a run writing umbilical.nc maps
- * netCDF-C and HDF5. */
+ * writers live there so that only a command writing NetCDF maps netCDF-C
+ * and HDF5. A change to this table's shape is a change of GS_MODULE_ABI. */
 typedef struct gs_netcdf_api {
     int (*write)(const char *path, const gs_cable_record *r, const gs_netcdf_meta *meta, gs_error *err);
+    /* a table with one dimension (output_nc_table.h): the sweep's results.nc */
+    int (*write_table)(const char *path, const gs_nc_table *t, gs_error *err);
 } gs_netcdf_api;
 
 #endif

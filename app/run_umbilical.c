@@ -20,14 +20,19 @@ gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc)
     return s;
 }
 
-/* The writer, from the netcdf module; NULL after the loader's message. */
-static const gs_netcdf_api *netcdf_api(const char *who)
+const gs_netcdf_api *gs_netcdf_api_open(const char *who, const char *what)
 {
-    const gs_module *m = gs_module_open("netcdf", who, "umbilical.nc is written by");
+    const gs_module *m = gs_module_open("netcdf", who, what);
     if (m && !m->api)
         fprintf(stderr,
                 "glidesim: %s: the netcdf module has no writer: reinstall the program and its modules together\n", who);
     return m ? m->api : NULL;
+}
+
+/* The writer, from the netcdf module; NULL after the loader's message. */
+static const gs_netcdf_api *netcdf_api(const char *who)
+{
+    return gs_netcdf_api_open(who, "umbilical.nc is written by");
 }
 
 int gs_run_umbilical_load(const char *who) { return netcdf_api(who) ? 0 : -1; }

@@ -7,9 +7,15 @@
 #include "../analysis/umbilical_summary.h"
 #include "../scene/scene.h"
 #include "../sim/error.h"
+#include "output_netcdf.h"
 
 /* The analysis settings a scene asks for (fatigue: section; EI). */
 gs_umbilical_settings gs_run_umbilical_settings(const gs_scene *sc);
+
+/* The NetCDF writers of glidesim-netcdf.so (module.h), loaded once; NULL
+ * after a message on stderr starting with who and saying what needs them
+ * ("results.nc is written by"). */
+const gs_netcdf_api *gs_netcdf_api_open(const char *who, const char *what);
 
 /* Loads the umbilical.nc writer (glidesim-netcdf.so, module.h) now, so a
  * run finds it missing before simulating: 0, or -1 after a message on

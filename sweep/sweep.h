@@ -10,6 +10,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "../scene/ytree.h"
 #include "../sim/error.h"
@@ -130,6 +131,10 @@ void gs_sweep_base_scene(const gs_sweep *sw, char *out, size_t size);
 /* Loads every case's scene (base + overrides) and reports the first that
  * does not load, at the sweep file line of the value that broke it. */
 int gs_sweep_check(const gs_sweep *sw, const gs_sweep_cases *c, gs_error *err);
+
+/* The sweep as resolved (defaults filled in, weights normalised, the run
+ * point of each bin) as JSON, with no path but the base as written. */
+void gs_sweep_write_resolved_json(const gs_sweep *sw, FILE *f);
 
 /* cases.csv: case_id, every varied key, seed, weight (scatter). Malloc'd. */
 char *gs_sweep_cases_csv(const gs_sweep_cases *c, size_t *len);

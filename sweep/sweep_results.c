@@ -13,16 +13,20 @@
 #include "../scene/json_write.h"
 
 const gs_sweep_column GS_SWEEP_COLUMNS[] = {
-    {"hs_realised_m", "hs_realised_m", 0},
-    {"sg_speed_mean_m_s", "sg_speed_mean_m_s", 0},
-    {"sg_speed_std_m_s", "sg_speed_std_m_s", 0},
-    {"sf_speed_mean_m_s", "sf_speed_mean_m_s", 0},
-    {"heading_mae_deg", "heading.sg_mae_deg", 0},
-    {"slack_fraction", "umbilical.slack_fraction", 0},
-    {"tension_mean_n", "umbilical.tension_mean_n", 0},
-    {"tension_max_n", "umbilical.tension_max_n", 0},
-    {"snap_count", "umbilical.snap_count", 1},
-    {"fatigue_damage_per_hour", "umbilical.fatigue_damage_per_hour", 1},
+    {"hs_realised_m", "hs_realised_m", 0, "m",
+     "significant wave height realised by the run: 4 standard deviations of the elevation at the origin"},
+    {"sg_speed_mean_m_s", "sg_speed_mean_m_s", 0, "m s-1", "mean surge speed of the submerged glider over the run"},
+    {"sg_speed_std_m_s", "sg_speed_std_m_s", 0, "m s-1", "standard deviation of the glider's surge speed over the run"},
+    {"sf_speed_mean_m_s", "sf_speed_mean_m_s", 0, "m s-1", "mean surge speed of the surface float over the run"},
+    {"heading_mae_deg", "heading.sg_mae_deg", 0, "degree",
+     "mean absolute heading error of the glider under heading control (missing without it)"},
+    {"slack_fraction", "umbilical.slack_fraction", 0, "1", "fraction of the integration steps with a slack umbilical"},
+    {"tension_mean_n", "umbilical.tension_mean_n", 0, "N", "mean umbilical tension, every step"},
+    {"tension_max_n", "umbilical.tension_max_n", 0, "N", "largest umbilical tension, every step"},
+    {"snap_count", "umbilical.snap_count", 1, "1",
+     "snap loads: re-tensionings after slack peaking above twice the mean top tension"},
+    {"fatigue_damage_per_hour", "umbilical.fatigue_damage_per_hour", 1, "h-1",
+     "Miner's fatigue damage of the top tension per hour (T-N curve, no design factor)"},
 };
 const int GS_SWEEP_NCOLUMNS = (int)(sizeof GS_SWEEP_COLUMNS / sizeof GS_SWEEP_COLUMNS[0]);
 

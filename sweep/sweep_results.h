@@ -20,6 +20,8 @@ typedef struct gs_sweep_column {
     const char *name;      /* results.csv header */
     const char *json_path; /* "umbilical.tension_max_n" */
     int optional;
+    const char *units;     /* UDUNITS, for results.nc */
+    const char *long_name; /* for results.nc */
 } gs_sweep_column;
 
 extern const gs_sweep_column GS_SWEEP_COLUMNS[];

@@ -6,7 +6,7 @@ gs_add_test(test_sweep_file SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_file.
 # simulated length, minutes each under the sanitizers (the reader and the
 # expansion are covered there by test_sweep_file).
 gs_add_test(test_cli_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_sweep.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
-            NO_SANITIZE)
+            ${CMAKE_CURRENT_SOURCE_DIR}/sweep_nc_check.c LIBS PkgConfig::GS_NETCDF NO_SANITIZE)
 add_dependencies(test_cli_sweep glidesim)
 # A real Slurm (root, slurm-wlm and munge from .ci/install-deps): not in the
 # ASan run, which would start a second cluster for the same check.

@@ -1,6 +1,7 @@
 /* test_cli_sweep: `glidesim sweep` as a user runs it, on a tiny sweep (8
- * cases of a few simulated seconds). results.csv is byte-identical with -j1,
- * -j2 and four shards merged; a sweep interrupted by SIGINT or killed by
+ * cases of a few simulated seconds). results.csv and results.nc are
+ * byte-identical with -j1, -j2 and four shards merged, and results.nc read
+ * back with netCDF-C holds results.csv cell for cell; a sweep interrupted by SIGINT or killed by
  * SIGKILL and run again gives the same table and leaves the cases that had
  * finished untouched (their file times); a diverging case is recorded with
  * its message while the rest finish, and the exit status says so; bad sweep
@@ -21,6 +22,7 @@
 #include <cmocka.h>
 
 #include "cli_test_util.h"
+#include "sweep_nc_check.h"
 
 #define TINY   "tests/data/sweep_tiny.yaml"
 #define N_TINY 8
@@ -34,6 +36,17 @@ static char *read_in(const char *dir, const char *name)
     return s;
 }
 
+/* The two folders' results.nc hold the same bytes. */
+static void expect_same_nc(const char *a, const char *b)
+{
+    size_t la, lb;
+    char *x = cli_read_in(a, "results.nc", &la), *y = cli_read_in(b, "results.nc", &lb);
+    if (!x || !y) fail_msg("no results.nc in %s or %s", a, b);
+    if (la != lb || memcmp(x, y, la)) fail_msg("%s/results.nc and %s/results.nc differ (%zu, %zu bytes)", a, b, la, lb);
+    free(x);
+    free(y);
+}
+
 static void run_expect(const char *const *args, int status)
 {
     cli_result r = cli_run(NULL, args);
@@ -41,11 +54,12 @@ static void run_expect(const char *const *args, int status)
     cli_result_free(&r);
 }
 
-/* The reference: the whole tiny sweep on one process. */
+/* The reference: the whole tiny sweep on one process, into REF_DIR. */
+static char REF_DIR[1024];
 static char *reference_results(void)
 {
-    static char dir[1024];
-    cli_fresh_dir("sweep_ref", dir, sizeof dir);
+    char *dir = REF_DIR;
+    cli_fresh_dir("sweep_ref", dir, sizeof REF_DIR);
     const char *args[] = {"sweep", TINY, "-o", dir, "-j", "1", "-q", NULL};
     run_expect(args, 0);
     return read_in(dir, "results.csv");
@@ -71,6 +85,7 @@ static void test_jobs_and_shards_identical(void **state)
     char *got = read_in(dir, "results.csv");
     assert_string_equal(got, ref);
     free(got);
+    expect_same_nc(dir, REF_DIR);
 
     /* the sweep figures read the folder: a scatter of it, and no polar
      * without a wave-direction axis */
@@ -104,7 +119,26 @@ static void test_jobs_and_shards_identical(void **state)
     got = read_in(dir, "results.csv");
     assert_string_equal(got, ref);
     free(got);
+    expect_same_nc(dir, REF_DIR);
     free(ref);
+}
+
+/* results.nc read back with netCDF-C holds results.csv, cell for cell,
+ * with the units the key names and column names give. */
+static void test_results_nc_reads_back(void **state)
+{
+    (void)state;
+    if (!REF_DIR[0]) free(reference_results());
+    assert_int_equal(sweep_nc_check(REF_DIR), N_TINY);
+    static const char *const UNITS[][2] = {
+        {"control.rudder_deg", "degree"}, {"sg_speed_mean_m_s", "m s-1"}, {"tension_max_n", "N"},
+        {"slack_fraction", "1"},          {"hs_realised_m", "m"},         {"case_id", ""},
+    };
+    for (size_t i = 0; i < sizeof UNITS / sizeof UNITS[0]; i++) {
+        char u[64];
+        sweep_nc_units(REF_DIR, UNITS[i][0], u, sizeof u);
+        if (strcmp(u, UNITS[i][1])) fail_msg("%s: units '%s', expected '%s'", UNITS[i][0], u, UNITS[i][1]);
+    }
 }
 
 static double mtime_of(const char *path)
@@ -137,9 +171,10 @@ static void sleep_ms(int ms)
 static void interrupt_and_resume(int sig, const char *name)
 {
     static char *ref; /* one reference for both signals */
+    static char ref_dir[1024];
     if (!ref) {
-        char dir[1024];
-        cli_fresh_dir("sweep_slow_ref", dir, sizeof dir);
+        char *dir = ref_dir;
+        cli_fresh_dir("sweep_slow_ref", dir, sizeof ref_dir);
         const char *args[] = {"sweep", "tests/data/sweep_slow.yaml", "-o", dir, "-j", "2", "-q", NULL};
         run_expect(args, 0);
         ref = read_in(dir, "results.csv");
@@ -180,6 +215,7 @@ static void interrupt_and_resume(int sig, const char *name)
     run_expect(args, 0);
     char *got = read_in(dir, "results.csv");
     assert_string_equal(got, ref);
+    expect_same_nc(dir, ref_dir);
     double after[N_TINY];
     assert_int_equal(finished_cases(dir, after), N_TINY);
     for (int i = 0; i < N_TINY; i++)
@@ -227,6 +263,8 @@ static void test_failing_case_recorded(void **state)
     char path[1200];
     snprintf(path, sizeof path, "%s/cases/0001/timeseries.partial.csv", dir);
     assert_true(cli_path_exists(path));
+    /* the failed case's status and message in results.nc too */
+    assert_int_equal(sweep_nc_check(dir), 3);
     free(res);
 }
 
@@ -270,9 +308,9 @@ static void test_bad_sweep_files(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_jobs_and_shards_identical), cmocka_unit_test(test_sigint_then_resume),
-        cmocka_unit_test(test_sigkill_then_resume),       cmocka_unit_test(test_failing_case_recorded),
-        cmocka_unit_test(test_bad_sweep_files),
+        cmocka_unit_test(test_jobs_and_shards_identical), cmocka_unit_test(test_results_nc_reads_back),
+        cmocka_unit_test(test_sigint_then_resume),        cmocka_unit_test(test_sigkill_then_resume),
+        cmocka_unit_test(test_failing_case_recorded),     cmocka_unit_test(test_bad_sweep_files),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
