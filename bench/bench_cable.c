@@ -4,7 +4,8 @@
  * (sea and tables built beforehand) and the real-time factor, median of
  * REPEATS runs on one core. The CPU time is the figure to trust on a shared
  * machine; the aim (issue 8) is N = 20 at >= 200x real time.
- * Usage: bench_cable [SCENE] [REPEATS]  (default scenes/paper/turning_B.yaml, 3) */
+ * Usage: bench_cable [SCENE] [REPEATS] [N...]  (default scenes/paper/turning_B.yaml, 3,
+ * and N = 0 10 20 40, where 0 is the spring; one N alone suits callgrind) */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
@@ -75,8 +76,19 @@ int main(int argc, char **argv)
     printf("bench_cable: %s, median of %d\n\n", path, repeats);
     printf("| model   |  N | wall (s) | CPU (s)  | RTF wall | RTF CPU  |\n");
     printf("|---------|----|----------|----------|----------|----------|\n");
-    const int segs[] = {0, 10, 20, 40};
-    for (int i = 0; i < 4; i++)
+    int segs[16] = {0, 10, 20, 40}, n_segs = 4;
+    if (argc > 3) {
+        n_segs = 0;
+        for (int i = 3; i < argc && n_segs < 16; i++) {
+            segs[n_segs] = atoi(argv[i]);
+            if (segs[n_segs] < 0 || segs[n_segs] > 400) {
+                fprintf(stderr, "bench_cable: N must be 0 (spring) or 1..400, got %s\n", argv[i]);
+                return 2;
+            }
+            n_segs++;
+        }
+    }
+    for (int i = 0; i < n_segs; i++)
         if (bench(path, segs[i], repeats)) return 1;
     return 0;
 }

@@ -237,6 +237,10 @@ void gs_sim_sample(const gs_sim *s, gs_sample *o)
 }
 
 const gs_umbilical *gs_sim_umbilical(const gs_sim *s) { return &s->model.umbilical; }
+void gs_sim_observe_umbilical(gs_sim *s, const gs_umbilical_observer *o)
+{
+    gs_umbilical_observe(&s->model.umbilical, o);
+}
 
 /* One frame of the cable record at the current time. */
 static int push_cable_frame(const gs_sim *s, gs_cable_record *c)

@@ -70,6 +70,9 @@ const gs_step_stats *gs_sim_step_stats(const gs_sim *sim);
 
 /* The cable model (its node count, parameters). */
 const struct gs_umbilical *gs_sim_umbilical(const gs_sim *sim);
+struct gs_umbilical_observer;
+/* Attaches an observer of the cable's sub-steps and stage forces (checks). */
+void gs_sim_observe_umbilical(gs_sim *sim, const struct gs_umbilical_observer *o);
 
 /* Appends the last step's end tensions (top, bottom, smallest) to
  * rec->cable, as gs_sim_run does after every step; for drivers of their

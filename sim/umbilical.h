@@ -34,6 +34,29 @@ typedef struct gs_umbilical_tensions {
 
 typedef struct gs_umbilical gs_umbilical;
 
+/* What one committed cable sub-step did, for conservation checks (the driver
+ * never needs it). Forces are those the integrator applied over the sub-step
+ * of h_s ending at t_s; the cable's momentum counts the nodes' structural
+ * mass only: the added mass is the entrained water's momentum, and its
+ * reaction is one of the water's forces in f_nodes_ned. */
+typedef struct gs_umbilical_substep {
+    double t_s, h_s;
+    double f_sf_ned[3], f_sg_ned[3]; /* end forces on the bodies at the sub-step's end, as the bodies get them
+                                        (with the end half-segments' wet weight, end_weight_n each) */
+    double end_weight_n;
+    double f_nodes_ned[3]; /* sum over the interior nodes: wet weight, drag, water inertia, added-mass reaction */
+    double momentum_start_ned[3], momentum_ned[3]; /* sum of node mass x velocity before, after, kg m/s */
+} gs_umbilical_substep;
+
+/* Observer of a run's cable (tests, tools): called after each committed
+ * sub-step and at every force evaluation (RK4 stage) with what the bodies
+ * got. Any member may be NULL. */
+typedef struct gs_umbilical_observer {
+    void (*substep)(void *user, const gs_umbilical_substep *s);
+    void (*stage)(void *user, double t_s, const struct gs_umbilical_forces *f);
+    void *user;
+} gs_umbilical_observer;
+
 typedef struct gs_umbilical_ops {
     void (*begin_step)(gs_umbilical *u, double t_s, double dt_s, const gs_body_state *sf, const gs_body_state *sg);
     void (*stage)(gs_umbilical *u, double t_s, const gs_body_state *sf, const gs_body_state *sg,
@@ -50,9 +73,10 @@ typedef struct gs_umbilical_ops {
 struct gs_umbilical {
     gs_umbilical_params params;
     const gs_umbilical_ops *ops;
-    int n_nodes;    /* N + 1: 2 for the spring */
-    int state_size; /* doubles of run state the model keeps (0 for the spring) */
-    void *data;     /* the model's run data, NULL for the spring */
+    int n_nodes;                           /* N + 1: 2 for the spring */
+    int state_size;                        /* doubles of run state the model keeps (0 for the spring) */
+    void *data;                            /* the model's run data, NULL for the spring */
+    const gs_umbilical_observer *observer; /* NULL but in checks */
 };
 
 /* Context a cable with drag needs: the sea and the current (may be NULL for
@@ -81,12 +105,15 @@ static inline void gs_umbilical_stage(gs_umbilical *u, double t_s, const gs_body
                                       gs_umbilical_forces *out)
 {
     u->ops->stage(u, t_s, sf, sg, out);
+    if (u->observer && u->observer->stage) u->observer->stage(u->observer->user, t_s, out);
 }
 static inline int gs_umbilical_end_step(gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,
                                         gs_error *err)
 {
     return u->ops->end_step ? u->ops->end_step(u, sf, sg, err) : 0;
 }
+/* Attaches an observer (NULL detaches); it must outlive the run. */
+static inline void gs_umbilical_observe(gs_umbilical *u, const gs_umbilical_observer *o) { u->observer = o; }
 void gs_umbilical_snapshot(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg, double *node_ned_m,
                            double *tension_n, double *strain);
 void gs_umbilical_tensions_get(const gs_umbilical *u, const gs_body_state *sf, const gs_body_state *sg,

@@ -348,9 +348,51 @@ static void block_tridiag_solve(int m, double *diag, const double *off, double *
 
 /* --- one cable step ------------------------------------------------------- */
 
+/* An end segment's force on its interior node, T q, and its Jacobian block
+ * h C + h^2 K as the last Newton iteration linearised it. */
+typedef struct endlin {
+    double tq[3], blk[9];
+} endlin;
+
+/* Tells an observer what the implicit sub-step from velocities v to vn did
+ * (before r takes the step). The step solved, exactly up to rounding,
+ * M_eff (vn - v) = h (F_explicit + F_axial linearised at the last Newton
+ * iterate), M_eff = m I + added mass + h C (the drag made implicit). The end
+ * forces reported are the end segments' forces in that linearisation (what
+ * the integrator applied to the cable, so the cable's momentum balance
+ * closes to rounding whatever Newton's residual), and the water's forces on
+ * the structural mass m are F_explicit - (M_eff - m I) (vn - v) / h. */
+static void report_substep(const lumped *L, const gs_umbilical_observer *obs, double t_end, double h, const double *v,
+                           const double *vn, const endlin lin[2])
+{
+    gs_umbilical_substep o = {.t_s = t_end, .h_s = h, .end_weight_n = 0.5 * L->node_wet_n};
+    double ja[3], jb[3];
+    mulv(lin[0].blk, L->x, ja);                  /* interior node 0 */
+    mulv(lin[1].blk, L->x + 3 * (L->m - 1), jb); /* interior node m - 1 */
+    for (int x = 0; x < 3; x++) {
+        /* the cable gets -T q - J x from the float's segment, +T q - J x from the glider's */
+        o.f_sf_ned[x] = lin[0].tq[x] + ja[x] / h;
+        o.f_sg_ned[x] = -lin[1].tq[x] + jb[x] / h;
+    }
+    o.f_sf_ned[2] += o.end_weight_n;
+    o.f_sg_ned[2] += o.end_weight_n;
+    for (int i = 0; i < L->m; i++) {
+        const double *mm = L->mass + 9 * i;
+        double dv[3] = {vn[3 * i] - v[3 * i], vn[3 * i + 1] - v[3 * i + 1], vn[3 * i + 2] - v[3 * i + 2]};
+        for (int x = 0; x < 3; x++) {
+            double extra = 0.0; /* (M_eff - m I) dv */
+            for (int y = 0; y < 3; y++) extra += (mm[3 * x + y] - L->node_mass * (x == y)) * dv[y];
+            o.f_nodes_ned[x] += L->f[3 * i + x] - extra / h;
+            o.momentum_start_ned[x] += L->node_mass * v[3 * i + x];
+            o.momentum_ned[x] += L->node_mass * vn[3 * i + x];
+        }
+    }
+    obs->substep(obs->user, &o);
+}
+
 /* Implicit step of h: ends move to ea1/eb1 with velocities eva/evb. */
 static void step_implicit(lumped *L, cable_state *s, double t, double h, const double *ea1, const double *eb1,
-                          const double *eva, const double *evb)
+                          const double *eva, const double *evb, const gs_umbilical_observer *obs)
 {
     int m = L->m, nseg = L->n;
     double *r = s->r, *v = s->v, *vn = L->vpred, *rn = L->rpred;
@@ -361,6 +403,7 @@ static void step_implicit(lumped *L, cable_state *s, double t, double h, const d
      * held taut (bilateral) once Newton has cycled */
     char *taut = (char *)L->tens, *taut_new = taut + nseg, *held = taut_new + nseg;
     memset(held, 0, (size_t)nseg);
+    endlin lin[2];
     for (int a = 0; a < 3 * m; a++) rn[a] = r[a] + h * vn[a];
     for (int it = 0; it < 12; it++) {
         chain c = {rn, vn, ea1, eva, eb1, evb};
@@ -378,6 +421,11 @@ static void step_implicit(lumped *L, cable_state *s, double t, double h, const d
             taut[j] = held[j] || t_j > 0.0;
             double blk[9];
             for (int a = 0; a < 9; a++) blk[a] = h * cd[a] + h * h * k[a];
+            if (obs && (j == 0 || j == nseg - 1)) { /* the end segments' linearisation, for the report */
+                endlin *e = &lin[j == 0 ? 0 : 1];
+                for (int x = 0; x < 3; x++) e->tq[x] = t_j * q[x];
+                memcpy(e->blk, blk, sizeof blk);
+            }
             /* force T q on node j (interior index j - 1), -T q on node j + 1 */
             if (j >= 1) {
                 for (int x = 0; x < 3; x++) L->rhs[3 * (j - 1) + x] += h * t_j * q[x];
@@ -416,6 +464,7 @@ static void step_implicit(lumped *L, cable_state *s, double t, double h, const d
         if (it >= 2)
             for (int j = 0; j < nseg; j++) held[j] |= taut[j];
     }
+    if (obs && m > 0) report_substep(L, obs, t + h, h, v, vn, lin);
     for (int a = 0; a < 3 * m; a++) {
         v[a] = vn[a];
         r[a] += h * vn[a];
@@ -462,7 +511,7 @@ static void step_explicit(lumped *L, cable_state *s, double t, double h, const d
 /* Advances state s from t over tau with the ends moving linearly from
  * (a0, b0) to (a1, b1). */
 static void advance(lumped *L, cable_state *s, double t, double tau, const double *a0, const double *b0,
-                    const double *a1, const double *b1, int nsub)
+                    const double *a1, const double *b1, int nsub, const gs_umbilical_observer *obs)
 {
     if (tau <= 0.0 || nsub < 1) return;
     double h = tau / nsub;
@@ -483,7 +532,7 @@ static void advance(lumped *L, cable_state *s, double t, double tau, const doubl
         if (L->scheme == GS_CABLE_EXPLICIT)
             step_explicit(L, s, t + k * h, h, ea0, eb0, ea1, eb1, eva, evb);
         else
-            step_implicit(L, s, t + k * h, h, ea1, eb1, eva, evb);
+            step_implicit(L, s, t + k * h, h, ea1, eb1, eva, evb, obs);
     }
 }
 
@@ -595,7 +644,7 @@ static void lumped_stage(gs_umbilical *u, double t, const gs_body_state *sf, con
     memcpy(L->s.r, L->c.r, n3 * sizeof(double));
     memcpy(L->s.v, L->c.v, n3 * sizeof(double));
     int nsub = (int)ceil(substeps_for(L, L->dt) * tau / L->dt - 1e-9);
-    advance(L, &L->s, L->t_c, tau, L->a0, L->b0, a1, b1, nsub);
+    advance(L, &L->s, L->t_c, tau, L->a0, L->b0, a1, b1, nsub, NULL);
     chain c = {L->s.r, L->s.v, a1, va, b1, vb};
     end_forces(L, &c, &u->params, sf, sg, out, NULL);
 }
@@ -606,7 +655,9 @@ static int lumped_end_step(gs_umbilical *u, const gs_body_state *sf, const gs_bo
     double a1[3], b1[3];
     body_pos(sf, a1);
     body_pos(sg, b1);
-    advance(L, &L->c, L->t_c, L->dt, L->a0, L->b0, a1, b1, substeps_for(L, L->dt));
+    /* only the committed sub-steps are reported (the implicit scheme's) */
+    const gs_umbilical_observer *obs = u->observer && u->observer->substep ? u->observer : NULL;
+    advance(L, &L->c, L->t_c, L->dt, L->a0, L->b0, a1, b1, substeps_for(L, L->dt), obs);
     L->t_c = L->t0 + L->dt;
     for (int a = 0; a < 3 * L->m; a++)
         if (!isfinite(L->c.r[a]) || !isfinite(L->c.v[a]) || fabs(L->c.v[a]) > 1e3)

@@ -5,3 +5,5 @@ endforeach()
 gs_add_test(test_rao_lazy SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_rao_lazy.c LIBS gs_sim)
 gs_add_test(test_umbilical_convergence SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_umbilical_convergence.c LIBS gs_sim
             NO_SANITIZE)
+# the lumped cable's coupling conserves momentum (a condition-B run with waves)
+gs_add_test(test_umbilical_momentum SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_umbilical_momentum.c LIBS gs_sim)
