@@ -3,11 +3,19 @@
  * its own thread), for a scene at its render: size (default
  * scenes/demo.yaml at 1280x720).
  *
- *   bench_render [SCENE] [SECONDS] [--aa fxaa|msaa|none] [--set key=value ...]
+ *   bench_render [SCENE] [SECONDS] [--aa fxaa|msaa|none] [--only render|encode|pipeline]
+ *                [--stages] [--set key=value ...]
  *   (--msaa 4 = --aa msaa, --msaa 1 = --aa none; 1920x1080:
  *    --set render.width=1920 --set render.height=1080)
  *
- * SECONDS (default 10) of the scene are used for each measurement. Results
+ * SECONDS (default 10) of the scene are used for each measurement. --only
+ * runs one of them (render alone also skips the encoder; for callgrind:
+ * `LP_NUM_THREADS=0 valgrind --tool=callgrind bench_render SCENE 0.2 --only
+ * render` counts llvmpipe's rasterizer and shaders in the calling thread).
+ * --stages prints the CPU time of each stage of a rendered frame (sea mesh,
+ * uploads, raster passes, readback, HUD; render/frame_profile.h); run it
+ * with LP_NUM_THREADS=0 so the rasterizer's work is in the process's CPU
+ * time of the stage that caused it. Results
  * go to stdout; numbers for this machine are in README and docs/render.md. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -40,11 +48,19 @@ int main(int argc, char **argv)
     double seconds = argc > 2 ? atof(argv[2]) : 10.0;
     const char *sets[32];
     int nsets = 0;
-    const char *aa = NULL;
-    for (int i = 3; i + 1 < argc && nsets < 32; i += 2) {
-        if (!strcmp(argv[i], "--set")) sets[nsets++] = argv[i + 1];
+    const char *aa = NULL, *only = "";
+    int stages = 0;
+    for (int i = 3; i < argc; i++) {
+        if (!strcmp(argv[i], "--stages")) {
+            stages = 1;
+            continue;
+        }
+        if (i + 1 >= argc) break;
+        if (!strcmp(argv[i], "--set") && nsets < 32) sets[nsets++] = argv[i + 1];
         if (!strcmp(argv[i], "--aa")) aa = argv[i + 1];
+        if (!strcmp(argv[i], "--only")) only = argv[i + 1];
         if (!strcmp(argv[i], "--msaa")) aa = atoi(argv[i + 1]) > 1 ? "msaa" : "none";
+        i++;
     }
     gs_scene sc;
     gs_error err;
@@ -78,61 +94,88 @@ int main(int argc, char **argv)
     }
     t_sim = now() - t_sim;
 
-    /* 2. render alone */
+    /* 2. render alone (also for encode alone: it needs frames) */
+    int do_render = !*only || !strcmp(only, "render") || !strcmp(only, "encode");
+    int do_encode = !*only || !strcmp(only, "encode"), do_pipeline = !*only || !strcmp(only, "pipeline");
+    if (!do_render && !do_pipeline) {
+        fprintf(stderr, "bench_render: --only %s: expected render, encode or pipeline\n", only);
+        return 2;
+    }
     gs_render_desc rd;
     if (gs_render_desc_from_settings(&rs, &sc.sim, &rd, &err)) die(&err);
     rd.title = sc.name;
-    gs_renderer *r = gs_renderer_make(&rd, &err);
-    if (!r) die(&err);
+    gs_frame_profile prof = {0};
+    if (stages) rd.profile = &prof;
     size_t frame_bytes = (size_t)rd.width * (size_t)rd.height * 4;
     enum { KEEP = 60 };
     uint8_t *kept = malloc(frame_bytes * KEEP), *px = malloc(frame_bytes);
-    double t_render = now();
-    for (long k = 0; k < nframes; k++) {
-        if (gs_renderer_frame(r, gs_sim_get_wave_field(sim), &samples[k], px, &err)) die(&err);
-        if (k < KEEP) memcpy(kept + (size_t)k * frame_bytes, px, frame_bytes);
+    double t_render = 0.0, t_enc = 0.0;
+    char codec[32] = "";
+    if (do_render) {
+        gs_renderer *r = gs_renderer_make(&rd, &err);
+        if (!r) die(&err);
+        t_render = now();
+        for (long k = 0; k < nframes; k++) {
+            if (k == 1 && stages) memset(&prof, 0, sizeof prof); /* frame 0 compiles the shaders */
+            if (gs_renderer_frame(r, gs_sim_get_wave_field(sim), &samples[k], px, &err)) die(&err);
+            if (k < KEEP) memcpy(kept + (size_t)k * frame_bytes, px, frame_bytes);
+        }
+        t_render = now() - t_render;
+        printf("renderer: %s | %s | anti-aliasing %s (%d samples)\n", gs_renderer_gl_renderer(r),
+               gs_renderer_gl_version(r), gs_aa_mode_name(gs_renderer_aa(r)), gs_renderer_samples(r));
+        gs_renderer_free(r);
+        if (stages) {
+            /* the first frame compiles the shaders: left out */
+            double total = 0.0;
+            for (int i = 0; i < GS_STAGE_COUNT; i++) total += prof.cpu_s[i];
+            printf("CPU time per frame by stage (%ld frames, glFinish after each stage):\n", prof.frames);
+            for (int i = 0; i < GS_STAGE_COUNT; i++)
+                printf("  %-42s %8.2f ms  %5.1f %%\n", gs_frame_stage_name((gs_frame_stage)i),
+                       1e3 * prof.cpu_s[i] / (double)prof.frames, 100.0 * prof.cpu_s[i] / total);
+            printf("  %-42s %8.2f ms\n", "total", 1e3 * total / (double)prof.frames);
+        }
     }
-    t_render = now() - t_render;
-    printf("renderer: %s | %s | anti-aliasing %s (%d samples) | sea %d x %d nodes\n", gs_renderer_gl_renderer(r),
-           gs_renderer_gl_version(r), gs_aa_mode_name(gs_renderer_aa(r)), gs_renderer_samples(r),
-           rd.sea.nodes ? rd.sea.nodes : 181, rd.sea.nodes ? rd.sea.nodes : 181);
-    gs_renderer_free(r);
 
     /* 3. encode alone (the rendered frames, cycled) */
-    gs_video_desc vd = {.path = "/tmp/bench_render.mp4",
-                        .width = rd.width,
-                        .height = rd.height,
-                        .fps = fps,
-                        .codec = rs.codec,
-                        .crf = rs.crf,
-                        .preset = rs.preset};
-    gs_video_writer *w = gs_video_writer_open(&vd, &err);
-    if (!w) die(&err);
-    long nkept = nframes < KEEP ? nframes : KEEP;
-    double t_enc = now();
-    for (long k = 0; k < nframes; k++)
-        if (gs_video_writer_write(w, kept + (size_t)(k % nkept) * frame_bytes, &err)) die(&err);
-    char codec[32];
-    snprintf(codec, sizeof codec, "%s", gs_video_writer_codec(w));
-    if (gs_video_writer_close(w, 0, &err)) die(&err);
-    t_enc = now() - t_enc;
+    if (do_encode) {
+        gs_video_desc vd = {.path = "/tmp/bench_render.mp4",
+                            .width = rd.width,
+                            .height = rd.height,
+                            .fps = fps,
+                            .codec = rs.codec,
+                            .crf = rs.crf,
+                            .preset = rs.preset};
+        gs_video_writer *w = gs_video_writer_open(&vd, &err);
+        if (!w) die(&err);
+        long nkept = nframes < KEEP ? nframes : KEEP;
+        t_enc = now();
+        for (long k = 0; k < nframes; k++)
+            if (gs_video_writer_write(w, kept + (size_t)(k % nkept) * frame_bytes, &err)) die(&err);
+        snprintf(codec, sizeof codec, "%s", gs_video_writer_codec(w));
+        if (gs_video_writer_close(w, 0, &err)) die(&err);
+        t_enc = now() - t_enc;
+    }
 
     /* 4. the whole pipeline, as `glidesim render` runs it */
-    gs_record rec;
-    gs_record_init(&rec);
-    gs_render_run_desc d = {
-        .sim = &sc.sim, .settings = &rs, .title = sc.name, .video_path = "/tmp/bench_render_pipeline.mp4"};
-    gs_render_run_result res;
-    if (gs_render_run(&d, &rec, &res, &err)) die(&err);
-    gs_record_free(&rec);
+    gs_render_run_result res = {0};
+    if (do_pipeline) {
+        gs_record rec;
+        gs_record_init(&rec);
+        gs_render_run_desc d = {
+            .sim = &sc.sim, .settings = &rs, .title = sc.name, .video_path = "/tmp/bench_render_pipeline.mp4"};
+        if (gs_render_run(&d, &rec, &res, &err)) die(&err);
+        gs_record_free(&rec);
+    }
 
     printf("scene %s, %ld frames %dx%d at %d fps (%.1f s of simulation)\n", scene, nframes, rd.width, rd.height, fps,
            sc.sim.duration_s);
     printf("simulate only:   %7.1f s of sim per wall s\n", sc.sim.duration_s / t_sim);
-    printf("render only:     %7.2f frames/s  (%.1f ms/frame)\n", nframes / t_render, 1e3 * t_render / nframes);
-    printf("encode only:     %7.2f frames/s  (%s)\n", nframes / t_enc, codec);
-    printf("whole pipeline:  %7.2f frames/s  (%.1f s wall for %.1f s of video; %.2f x real time)\n",
-           res.frames / res.wall_s, res.wall_s, res.frames / (double)fps, res.frames / (double)fps / res.wall_s);
+    if (do_render)
+        printf("render only:     %7.2f frames/s  (%.1f ms/frame)\n", nframes / t_render, 1e3 * t_render / nframes);
+    if (do_encode) printf("encode only:     %7.2f frames/s  (%s)\n", nframes / t_enc, codec);
+    if (do_pipeline)
+        printf("whole pipeline:  %7.2f frames/s  (%.1f s wall for %.1f s of video; %.2f x real time)\n",
+               res.frames / res.wall_s, res.wall_s, res.frames / (double)fps, res.frames / (double)fps / res.wall_s);
     free(samples);
     free(kept);
     free(px);

@@ -123,9 +123,11 @@ static int pass_and_read(const gs_post *p, uint8_t *rgba, gs_error *err)
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glEnable(GL_DEPTH_TEST);
+    gs_frame_profile_mark(p->profile, GS_STAGE_POST);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, p->width, p->height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
     GLenum e = glGetError();
+    gs_frame_profile_mark(p->profile, GS_STAGE_READBACK);
     if (e != GL_NO_ERROR) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "OpenGL error 0x%x while drawing", e);
     return 0;
 }

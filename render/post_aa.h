@@ -13,6 +13,7 @@
 #include <stdint.h>
 
 #include "../sim/error.h"
+#include "frame_profile.h"
 
 typedef enum gs_aa_mode {
     GS_AA_DEFAULT = 0, /* = FXAA */
@@ -33,6 +34,7 @@ typedef struct gs_post {
     GLuint fbo_out, rb_out;
     GLuint prog, vao;
     GLint u_mode, u_size;
+    gs_frame_profile *profile; /* NULL: not profiled */
 } gs_post;
 
 /* Needs a current GL context. msaa_samples is used by GS_AA_MSAA (0 -> 4). */

@@ -47,6 +47,7 @@ typedef struct gs_render_desc {
     int sea_detail;            /* -1: no short-wave detail (the simulated sea only) */
     gs_frame_overlay_fn overlay;
     void *overlay_user;
+    gs_frame_profile *profile; /* bench_render --stages: per-stage CPU time; NULL: off */
 } gs_render_desc;
 
 typedef struct gs_renderer gs_renderer;

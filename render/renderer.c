@@ -82,6 +82,7 @@ gs_renderer *gs_renderer_make(const gs_render_desc *desc, gs_error *err)
     if (gs_scene_gl_make(&r->gl, &r->sea, sun_el, sun_az, err) != 0 ||
         gs_post_make(&r->post, desc->width, desc->height, desc->aa, desc->msaa, err) != 0)
         goto fail;
+    r->gl.profile = r->post.profile = desc->profile;
     gs_camera_desc cd_cam = desc->camera;
     if (cd_cam.cable_length_m <= 0) cd_cam.cable_length_m = r->vehicle.umbilical.length_m;
     gs_camera_init(&r->cam, &cd_cam, desc->width, desc->height);
@@ -424,8 +425,12 @@ static int sea_for_frame(gs_renderer *r, const gs_wave_field *wf, const gs_sampl
             return 0;
         }
     }
+    gs_frame_profile_mark(r->desc.profile, GS_STAGE_SEA_MESH); /* the wait for the prefetch */
     for (int i = 0; i < r->detail.ntiles; i++) gs_sea_detail_slopes(&r->detail, i, s->t_s, r->detail_cur[i]);
-    return gs_sea_mesh_update(&r->sea, wf, s->sf.north_m, s->sf.east_m, s->t_s);
+    gs_frame_profile_mark(r->desc.profile, GS_STAGE_SEA_DETAIL);
+    int rc = gs_sea_mesh_update(&r->sea, wf, s->sf.north_m, s->sf.east_m, s->t_s);
+    gs_frame_profile_mark(r->desc.profile, GS_STAGE_SEA_MESH);
+    return rc;
 }
 
 /* The detail layer for this wave field, made once (a new field: remade). */
@@ -540,6 +545,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
     int w = r->desc.width, h = r->desc.height;
     if (gs_gl_context_make_current(r->ctx) != 0)
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "cannot make the GL context current");
+    gs_frame_profile_start(r->desc.profile);
     gs_camera_update(&r->cam, s);
     if (detail_for_field(r, wf) != 0 || sea_for_frame(r, wf, s) != 0)
         return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory (sea mesh)");
@@ -547,6 +553,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
         const gs_sea_detail_tile *t = &r->detail.tile[i];
         gs_scene_gl_upload_detail(&r->gl, i, t->n, r->detail_cur[i], t->fade_m);
     }
+    gs_frame_profile_mark(r->desc.profile, GS_STAGE_UPLOAD);
     gs_post_begin(&r->post);
     if (draw_view(r, wf, s, err) != 0 || (r->desc.inset && draw_inset(r, wf, s, err) != 0)) return -1;
     if (next) start_prefetch(r, wf, next);
@@ -560,5 +567,7 @@ int gs_renderer_frame_ahead(gs_renderer *r, const gs_wave_field *wf, const gs_sa
         gs_hud_draw(r->hud, rgba, s, mpp);
     }
     if (r->desc.overlay) r->desc.overlay(r->desc.overlay_user, rgba, w, h, s);
+    gs_frame_profile_mark(r->desc.profile, GS_STAGE_HUD);
+    if (r->desc.profile) r->desc.profile->frames++;
     return 0;
 }

@@ -168,6 +168,7 @@ void gs_scene_gl_upload_sea(gs_scene_gl *g, const gs_sea_mesh *sea, const double
     }
     glBindBuffer(GL_ARRAY_BUFFER, g->sea_vbo);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)g->sea_nodes), v, GL_STREAM_DRAW);
+    gs_frame_profile_mark(g->profile, GS_STAGE_UPLOAD);
 }
 
 void gs_scene_gl_upload_detail(gs_scene_gl *g, int i, int n, const float *slopes, double fade)
@@ -310,6 +311,7 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
         }
     }
 
+    gs_frame_profile_mark(g->profile, GS_STAGE_BODIES);
     /* sea surface, blended over what lies beneath it */
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -318,6 +320,7 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
     glBindVertexArray(g->sea_vao);
     glDrawElements(GL_TRIANGLES, g->sea_index_count, GL_UNSIGNED_INT, 0);
     glDisable(GL_BLEND);
+    gs_frame_profile_mark(g->profile, GS_STAGE_SEA_DRAW);
 
     /* sky / background: only where nothing was drawn (depth still 1) */
     glDepthFunc(GL_LEQUAL);
@@ -344,4 +347,5 @@ void gs_scene_gl_draw(gs_scene_gl *g, const gs_camera *cam, const gs_draw_item *
         glEnable(GL_DEPTH_TEST);
     }
     glBindVertexArray(0);
+    gs_frame_profile_mark(g->profile, GS_STAGE_SKY);
 }

@@ -9,6 +9,7 @@
 
 #include "../sim/error.h"
 #include "camera.h"
+#include "frame_profile.h"
 #include "sea_mesh.h"
 
 typedef enum gs_model_id {
@@ -42,6 +43,7 @@ typedef struct gs_scene_gl {
     GLuint detail_tex[2];
     int detail_tiles; /* 0: none */
     float detail_len_m[2], detail_fade_m[2], detail_off_m[2][2];
+    gs_frame_profile *profile; /* NULL: not profiled */
 } gs_scene_gl;
 
 /* A posed model: which mesh, its model matrix (body -> camera-relative
