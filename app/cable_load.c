@@ -3,10 +3,12 @@
  * always reads back. */
 #include "cable_load.h"
 
+#include <errno.h>
 #include <netcdf.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "umbilical_nc_vars.h"
 
@@ -114,5 +116,18 @@ int gs_cable_load_run(const char *dir, gs_cable_record *r, gs_error *err)
 {
     char path[1100];
     snprintf(path, sizeof path, "%s/umbilical.nc", dir);
+    /* a finished run without the file is a spring run that did not ask for
+     * it (output.umbilical_nc, docs/umbilical.md): say how to get it */
+    if (access(path, F_OK) && errno == ENOENT) {
+        char summary[1100];
+        snprintf(summary, sizeof summary, "%s/summary.json", dir);
+        if (access(summary, F_OK) == 0) {
+            memset(r, 0, sizeof *r);
+            return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL,
+                                "not written: a run writes umbilical.nc for the lumped cable, and for the "
+                                "spring only when asked; rerun with --set output.umbilical_nc=always "
+                                "(docs/umbilical.md)");
+        }
+    }
     return gs_cable_load_netcdf(path, r, err);
 }

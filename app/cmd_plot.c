@@ -16,7 +16,8 @@ static void plot_usage(FILE *f)
                "                     [--size WxH] [--dpi N] [--title T]\n\n"
                "Draws one figure from run folders written by `glidesim run` (timeseries.csv,\n"
                "summary.json; the umbilical-* figures, tension-exceedance and rainflow also\n"
-               "umbilical.nc). Several folders are overlaid with a legend (the kymograph\n"
+               "umbilical.nc: for a spring run, run it with --set output.umbilical_nc=always).\n"
+               "Several folders are overlaid with a legend (the kymograph\n"
                "shows one run).\n\n"
                "  --figure NAME  one of:");
     for (int i = 0; i < GS_FIG_COUNT; i++) fprintf(f, " %s", gs_plot_figure_name((gs_plot_figure)i));

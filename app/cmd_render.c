@@ -23,6 +23,7 @@
 #include "progress.h"
 #include "run_dir.h"
 #include "run_outputs.h"
+#include "run_umbilical.h"
 
 static const char *opt_png_every, *opt_backend, *opt_video, *opt_msaa;
 static int opt_png, opt_no_video;
@@ -143,6 +144,8 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         gs_cli_print_error(&err);
         return 2;
     }
+    /* umbilical.nc's writer missing: found now, not after the frames */
+    if (gs_run_umbilical_writes_nc(sc) && gs_run_umbilical_load("render")) return 2;
     gs_cli_output_dir(cli, sc->name, dir, sizeof dir);
     gs_interrupt_install(); /* first: a signal from now on leaves nothing behind */
     gs_run_dir *rd = gs_run_dir_open(dir, "render", &err);

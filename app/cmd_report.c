@@ -283,6 +283,8 @@ static int run_scene(report *r, int k, gs_error *err)
     gs_scene sc;
     const char *sets[1] = {RUN_SET[k]};
     if (gs_scene_load(&sc, path, sets, RUN_SET[k] ? 1 : 0, err)) return -1;
+    /* the umbilical figures read every run's umbilical.nc, the spring's too */
+    sc.output.umbilical_nc = GS_UMBILICAL_NC_ALWAYS;
     int rc = gs_make_dirs(dir, err);
     gs_sim *sim = rc ? NULL : gs_sim_make(&sc.sim, err);
     if (!sim) rc = -1;

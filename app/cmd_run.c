@@ -58,9 +58,10 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
 {
     gs_error err;
     memset(&err, 0, sizeof err);
-    /* umbilical.nc is part of every run folder: without its writer, say so
-     * now rather than after the simulation (docs/install.md) */
-    if (gs_run_umbilical_load("run")) return 2;
+    /* a run that writes umbilical.nc and cannot: say so now rather than
+     * after the simulation (docs/install.md); one that does not never maps
+     * netCDF and HDF5 */
+    if (gs_run_umbilical_writes_nc(sc) && gs_run_umbilical_load("run")) return 2;
     gs_sim *sim = gs_sim_make(&sc->sim, &err);
     if (!sim) {
         gs_cli_print_error(&err);

@@ -37,16 +37,30 @@ static const gs_netcdf_api *netcdf_api(const char *who)
 
 int gs_run_umbilical_load(const char *who) { return netcdf_api(who) ? 0 : -1; }
 
+int gs_run_umbilical_writes_nc(const gs_scene *sc)
+{
+    switch (sc->output.umbilical_nc) {
+        case GS_UMBILICAL_NC_ALWAYS:
+            return 1;
+        case GS_UMBILICAL_NC_NEVER:
+            return 0;
+        default:
+            return sc->sim.vehicle.umbilical.model != GS_UMBILICAL_SPRING;
+    }
+}
+
 int gs_run_umbilical_write(const char *nc_path, const gs_scene *sc, const gs_cable_record *cable,
                            gs_umbilical_summary *u, gs_error *err)
 {
     memset(u, 0, sizeof *u);
     if (cable->n_nodes < 2) return 0;
-    const gs_netcdf_api *nc = netcdf_api("umbilical.nc");
-    if (!nc) return gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "the netcdf module is not available");
+    const gs_netcdf_api *nc = NULL;
+    if (gs_run_umbilical_writes_nc(sc) && !(nc = netcdf_api("umbilical.nc")))
+        return gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "the netcdf module is not available");
     gs_umbilical_settings s = gs_run_umbilical_settings(sc);
     if (gs_umbilical_summarise(cable, &s, u))
         return gs_error_set(err, GS_ERR_IO, NULL, 0, NULL, "out of memory analysing the umbilical");
+    if (!nc) return 0;
     /* the resolved scene, as summary.json has it */
     char *json = NULL;
     size_t len = 0;

@@ -25,8 +25,10 @@
 
 #include "scene.h"
 
-#define MAX_REPEATS 64
-#define SCENE_B     "scenes/paper/turning_B.yaml"
+#define MAX_REPEATS  64
+#define SCENE_B      "scenes/paper/turning_B.yaml"
+#define SCENE_LUMPED "scenes/umbilical/lumped_B.yaml"
+#define RUN_200      "run, 200 s condition B"
 
 typedef struct bench_case {
     const char *label;
@@ -154,8 +156,13 @@ int main(int argc, char **argv)
     snprintf(out, sizeof out, "/tmp/bench_startup_out.%d", (int)getpid());
     const bench_case cases[] = {
         {"--help", {"--help", NULL}},
-        {"run, 1 s scene", {"run", SCENE_B, "-q", "-o", out, "--set", "sim.duration_s=1", NULL}},
-        {"run, 200 s condition B", {"run", SCENE_B, "-q", "-o", out, NULL}},
+        {"run, 1 s scene (spring: no umbilical.nc)",
+         {"run", SCENE_B, "-q", "-o", out, "--set", "sim.duration_s=1", NULL}},
+        {"run, 1 s scene, output.umbilical_nc=always",
+         {"run", SCENE_B, "-q", "-o", out, "--set", "sim.duration_s=1", "--set", "output.umbilical_nc=always", NULL}},
+        {"run, 1 s lumped cable (writes umbilical.nc)",
+         {"run", SCENE_LUMPED, "-q", "-o", out, "--set", "sim.duration_s=1", NULL}},
+        {RUN_200, {"run", SCENE_B, "-q", "-o", out, NULL}},
         {"hash, one PNG", {"hash", "tests/golden/follow_calm/frame-00.png", NULL}},
         {"render, 1 s (1280x720, 30 fps)",
          {"render", "scenes/demo.yaml", "-q", "-o", out, "--set", "sim.duration_s=1", NULL}},
@@ -181,7 +188,7 @@ int main(int argc, char **argv)
         int libs = count_libraries(prog, cases[c].argv);
         printf("| `%s` | %.1f | %.1f | %.1f | %d |\n", cases[c].label, wall[repeats / 2] * 1e3, cpu[repeats / 2] * 1e3,
                rss[repeats / 2], libs);
-        if (c == 2) {
+        if (!strcmp(cases[c].label, RUN_200)) {
             run200_s = wall[repeats / 2];
             run200_cpu_s = cpu[repeats / 2];
         }

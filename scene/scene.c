@@ -64,6 +64,8 @@ static const char *const BACKENDS[] = {"osmesa", "egl", NULL};
 static const char *const LAYOUTS[] = {"plain", "figure", NULL};
 static const char *const ANTIALIAS[] = {"fxaa", "msaa", "none", NULL};
 static const char *const INSETS[] = {"side", "top", "umbilical", "none", NULL};
+/* Same order as gs_umbilical_nc_mode. */
+static const char *const UMBILICAL_NC[] = {"auto", "always", "never", NULL};
 
 /* Every scene key (docs/scenes.md documents each one). Ranges are in file
  * units and are the plausible span, not the sim's hard limits. */
@@ -148,6 +150,9 @@ static const gs_key_spec SCENE_KEYS[] = {
     NUM("fatigue.tn_m", fatigue.tn_m, 0, 20, OPEN_LO),
     NUM("fatigue.tn_k", fatigue.tn_k, 0, 1e300, OPEN_LO),
     NUM("fatigue.break_load_n", fatigue.break_load_n, 0, 1e9, OPEN_LO),
+
+    SECTION("output"),
+    ENUM("output.umbilical_nc", output.umbilical_nc, UMBILICAL_NC),
 };
 #define N_SCENE_KEYS ((int)(sizeof SCENE_KEYS / sizeof SCENE_KEYS[0]))
 

@@ -44,12 +44,26 @@ typedef struct gs_fatigue_settings {
     double break_load_n; /* resolved: 21.2 kN unless given */
 } gs_fatigue_settings;
 
+/* The scene's output: section: which optional files a run writes. Not part
+ * of the resolved scene in summary.json and umbilical.nc: it chooses files,
+ * as -o does, not what is simulated (docs/umbilical.md says why). */
+typedef enum gs_umbilical_nc_mode {
+    GS_UMBILICAL_NC_AUTO,   /* default: umbilical.nc for a lumped cable only */
+    GS_UMBILICAL_NC_ALWAYS, /* for every cable model, the spring's two nodes too */
+    GS_UMBILICAL_NC_NEVER,
+} gs_umbilical_nc_mode;
+
+typedef struct gs_output_settings {
+    int umbilical_nc; /* gs_umbilical_nc_mode; 0 -> auto */
+} gs_output_settings;
+
 typedef struct gs_scene {
     char path[512];  /* as given */
     char name[128];  /* file name without directory and .yaml */
     gs_sim_desc sim; /* defaults resolved */
     gs_render_settings render;
     gs_fatigue_settings fatigue;
+    gs_output_settings output;
     char vehicle_file[512];    /* resolved path of the vehicle YAML */
     char rao_file[512];        /* "" -> built-in RAOs */
     double rao_length_scale_m; /* WAMIT ULEN of rao_file (0 -> 1) */

@@ -105,7 +105,7 @@ static void test_divergence_writes_nothing(void **state)
     r = cli_run(NULL, good);
     cli_expect_status(&r, 0);
     cli_result_free(&r);
-    assert_int_equal(cli_dir_count(dir), 3); /* CSV, summary, umbilical.nc */
+    assert_int_equal(cli_dir_count(dir), 2); /* CSV, summary (the spring writes no umbilical.nc) */
     assert_false(cli_path_exists(partial_path(dir)));
     /* and a diverged run after it removes the finished files it would contradict */
     r = cli_run(NULL, args);

@@ -1,12 +1,14 @@
 /* test_cli_modules: the front end loads the renderer, the plot library and
  * the netCDF writer only for the commands that use them (app/module.h).
- * --help and hash map none of OpenGL, LLVM, FFmpeg, cairo, pango, netCDF or
- * HDF5, run none but netCDF/HDF5 (the loader's own list of what it mapped,
- * LD_DEBUG=files, so late dlopens count), while render does map its own; a
- * copy of the program with only the netcdf module still runs scenes with
- * the same bytes out, and render/plot/golden/report then stop with exit 2
- * naming the module to install, writing nothing; with no module at all run
- * stops likewise before simulating; a module that does not load names the
+ * --help, hash and a spring run map none of OpenGL, LLVM, FFmpeg, cairo,
+ * pango, netCDF or HDF5, a run writing umbilical.nc none but netCDF/HDF5
+ * (the loader's own list of what it mapped, LD_DEBUG=files, so late dlopens
+ * count), while render does map its own; a copy of the program with only
+ * the netcdf module still runs scenes with the same bytes out, and
+ * render/plot/golden/report then stop with exit 2 naming the module to
+ * install, writing nothing; with no module at all a spring run still gives
+ * the same timeseries.csv and summary.json, and a run asked for
+ * umbilical.nc stops before simulating; a module that does not load names the
  * Debian packages; GLIDESIM_MODULE_DIR overrides where modules are looked for. */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
@@ -26,7 +28,7 @@
 /* Libraries none of the light commands may map (sonames' stems). */
 static const char *const HEAVY[] = {"libOSMesa",   "libEGL",     "libGL",    "libLLVM",  "libavcodec",
                                     "libavformat", "libswscale", "libcairo", "libpango", "libgallium"};
-/* The netcdf module's: only a run (writing umbilical.nc) may map them. */
+/* The netcdf module's: only a run writing umbilical.nc may map them. */
 static const char *const NETCDF[] = {"libnetcdf", "libhdf5", "libcurl"};
 
 #define SCENE "scenes/paper/turning_B.yaml"
@@ -75,6 +77,13 @@ static int mapped(const char *log, const char *stem)
     return 0;
 }
 
+static int has_file(const char *dir, const char *name)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    return cli_path_exists(path);
+}
+
 /* writes_nc: the command writes umbilical.nc, so must map netCDF, and
  * may map what it links. */
 static void expect_light(const char *what, const char *const *args, int writes_nc)
@@ -95,8 +104,14 @@ static void test_light_commands_map_no_renderer(void **state)
     expect_light("ld_help", help, 0);
     char out[1024];
     cli_fresh_dir("modules_run", out, sizeof out);
+    /* the paper's spring: no umbilical.nc by default (output.umbilical_nc) */
     const char *run[] = {"run", SCENE, "-q", "-o", out, "--set", "sim.duration_s=1", NULL};
-    expect_light("ld_run", run, 1);
+    expect_light("ld_run", run, 0);
+    assert_false(has_file(out, "umbilical.nc"));
+    const char *run_nc[] = {
+        "run", SCENE, "-q", "-o", out, "--set", "sim.duration_s=1", "--set", "output.umbilical_nc=always", NULL};
+    expect_light("ld_run_nc", run_nc, 1);
+    assert_true(has_file(out, "umbilical.nc"));
     const char *hash[] = {"hash", "tests/golden/follow_calm/frame-00.png", NULL};
     expect_light("ld_hash", hash, 0);
 }
@@ -173,18 +188,30 @@ static void test_run_without_modules(void **state)
     netcdf_only_dir(real, nc_only, sizeof nc_only);
     cli_fresh_dir("modules_with", with, sizeof with);
     cli_fresh_dir("modules_without", without, sizeof without);
-    const char *run_with[] = {"run", SCENE, "-q", "-o", with, "--set", "sim.duration_s=5", NULL};
+#define NC_ALWAYS "--set", "output.umbilical_nc=always"
+    const char *run_with[] = {"run", SCENE, "-q", "-o", with, "--set", "sim.duration_s=5", NC_ALWAYS, NULL};
     cli_result r = cli_run(NULL, run_with);
     cli_expect_status(&r, 0);
     cli_result_free(&r);
 
     setenv("GLIDESIM", bare, 1);
-    /* no module at all: run stops before simulating, naming the netcdf
-     * module, and makes no run folder */
+    /* no module at all: a spring run needs none and writes the same
+     * timeseries.csv and summary.json, without umbilical.nc */
+    char spring[1024];
+    cli_fresh_dir("modules_spring", spring, sizeof spring);
+    const char *run_spring[] = {"run", SCENE, "-q", "-o", spring, "--set", "sim.duration_s=5", NULL};
+    r = cli_run(NULL, run_spring);
+    cli_expect_status(&r, 0);
+    cli_result_free(&r);
+    expect_same_file(with, spring, "timeseries.csv");
+    expect_same_file(with, spring, "summary.json");
+    assert_false(has_file(spring, "umbilical.nc"));
+    /* a run asked for umbilical.nc stops before simulating, naming the
+     * netcdf module, and makes no run folder */
     char none[1024];
     cli_fresh_dir("modules_none", none, sizeof none);
     rmdir(none);
-    const char *run_none[] = {"run", SCENE, "-q", "-o", none, "--set", "sim.duration_s=5", NULL};
+    const char *run_none[] = {"run", SCENE, "-q", "-o", none, "--set", "sim.duration_s=5", NC_ALWAYS, NULL};
     r = cli_run(NULL, run_none);
     cli_expect_status(&r, 2);
     if (!strstr(r.err, "umbilical.nc") || !strstr(r.err, "glidesim-netcdf.so") || !strstr(r.err, "not installed"))
@@ -193,7 +220,7 @@ static void test_run_without_modules(void **state)
     cli_result_free(&r);
 
     setenv("GLIDESIM_MODULE_DIR", nc_only, 1);
-    const char *run_without[] = {"run", SCENE, "-q", "-o", without, "--set", "sim.duration_s=5", NULL};
+    const char *run_without[] = {"run", SCENE, "-q", "-o", without, "--set", "sim.duration_s=5", NC_ALWAYS, NULL};
     r = cli_run(NULL, run_without);
     cli_expect_status(&r, 0);
     cli_result_free(&r);

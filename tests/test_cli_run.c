@@ -52,7 +52,8 @@ static void test_run_short_scene(void **state)
     cli_expect_status(&r, 0);
     assert_string_equal(r.err, ""); /* --quiet */
     cli_result_free(&r);
-    assert_int_equal(cli_dir_count(dir), 3); /* CSV, summary, umbilical.nc: no temporary files left behind */
+    assert_int_equal(cli_dir_count(dir),
+                     2); /* CSV, summary (spring: no umbilical.nc): no temporary files left behind */
 
     char *csv = read_in(dir, "timeseries.csv", NULL);
     size_t hlen = strlen(CLI_CSV_HEADER);
@@ -152,13 +153,21 @@ static void test_replaces_old_outputs(void **state)
     assert_non_null(f);
     fputs("old\n", f);
     fclose(f);
+    /* an earlier run's umbilical.nc does not outlive a spring run, which
+     * writes none: it would describe another run */
+    snprintf(path, sizeof path, "%s/umbilical.nc", dir);
+    f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs("old\n", f);
+    fclose(f);
     cli_result r = run_short(dir, "sim.duration_s=1", NULL);
     cli_expect_status(&r, 0);
     cli_result_free(&r);
     char *csv = read_in(dir, "timeseries.csv", NULL);
     assert_true(!strncmp(csv, "t_s,", 4));
     free(csv);
-    assert_int_equal(cli_dir_count(dir), 3);
+    assert_false(cli_path_exists(path));
+    assert_int_equal(cli_dir_count(dir), 2);
 }
 
 int main(void)

@@ -108,10 +108,11 @@ static void test_errors(void **state)
     cli_result_free(&r);
 }
 
-/* A real run: umbilical.nc read back with the library agrees with the
- * run's CSV (frame times are its rows, the float-end tension at those times
- * its tension_n), the summary's inspection is what the analysis gives for
- * the file's record, and the same scene and seed give the same bytes. */
+/* A real run (the spring, asked for umbilical.nc): the file read back with
+ * the library agrees with the run's CSV (frame times are its rows, the
+ * float-end tension at those times its tension_n), the summary's inspection
+ * is what the analysis gives for the file's record, and the same scene and
+ * seed give the same bytes. */
 static void test_run_writes_umbilical_nc(void **state)
 {
     (void)state;
@@ -119,8 +120,11 @@ static void test_run_writes_umbilical_nc(void **state)
     cli_fresh_dir("umbilical_run_a", a, sizeof a);
     cli_fresh_dir("umbilical_run_b", b, sizeof b);
     for (int k = 0; k < 2; k++) {
-        const char *args[] = {"run", "scenes/paper/turning_B.yaml", "--set", "sim.duration_s=30", "-o", k ? b : a, "-q",
-                              NULL};
+        const char *args[] = {"run",   "scenes/paper/turning_B.yaml",
+                              "--set", "sim.duration_s=30",
+                              "--set", "output.umbilical_nc=always",
+                              "-o",    k ? b : a,
+                              "-q",    NULL};
         cli_result r = cli_run(NULL, args);
         cli_expect_status(&r, 0);
         cli_result_free(&r);
@@ -193,12 +197,78 @@ static void test_run_writes_umbilical_nc(void **state)
     free(fb);
 }
 
+static int same_file(const char *a_dir, const char *b_dir, const char *name)
+{
+    size_t na, nb;
+    char *a = cli_read_in(a_dir, name, &na), *b = cli_read_in(b_dir, name, &nb);
+    int same = a && b && na == nb && !memcmp(a, b, na);
+    free(a);
+    free(b);
+    return same;
+}
+
+static int has_nc(const char *dir)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/umbilical.nc", dir);
+    return cli_path_exists(path);
+}
+
+/* Runs scene for 2 s into a fresh folder named name, with mode as
+ * output.umbilical_nc (NULL: the default). */
+static void run_mode(const char *scene, const char *name, const char *mode, char *dir, size_t size)
+{
+    char set[64];
+    cli_fresh_dir(name, dir, size);
+    snprintf(set, sizeof set, "output.umbilical_nc=%s", mode ? mode : "auto");
+    const char *args[] = {"run", scene, "--set", "sim.duration_s=2", "-o", dir, "-q", mode ? "--set" : NULL, set, NULL};
+    cli_result r = cli_run(NULL, args);
+    cli_expect_status(&r, 0);
+    cli_result_free(&r);
+}
+
+/* output.umbilical_nc: by default the lumped cable writes umbilical.nc and
+ * the spring does not; always and never override that; the mode changes no
+ * byte of timeseries.csv or summary.json (the umbilical block included). */
+static void test_umbilical_nc_modes(void **state)
+{
+    (void)state;
+    char sa[1024], sn[1024], la[1024], ln[1024];
+    run_mode("scenes/paper/heading_B.yaml", "nc_spring_auto", NULL, sa, sizeof sa);
+    run_mode("scenes/paper/heading_B.yaml", "nc_spring_always", "always", sn, sizeof sn);
+    assert_false(has_nc(sa));
+    assert_true(has_nc(sn));
+    run_mode("scenes/umbilical/lumped_B.yaml", "nc_lumped_auto", NULL, la, sizeof la);
+    run_mode("scenes/umbilical/lumped_B.yaml", "nc_lumped_never", "never", ln, sizeof ln);
+    assert_true(has_nc(la));
+    assert_false(has_nc(ln));
+    assert_true(same_file(sa, sn, "timeseries.csv"));
+    assert_true(same_file(sa, sn, "summary.json"));
+    assert_true(same_file(la, ln, "timeseries.csv"));
+    assert_true(same_file(la, ln, "summary.json"));
+    char *sum = cli_read_in(sa, "summary.json", NULL);
+    assert_non_null(strstr(sum, "\"umbilical\": {"));
+    assert_null(strstr(sum, "umbilical_nc")); /* not part of the resolved scene */
+    free(sum);
+    /* a cable figure of a spring run without the file says how to get it */
+    char png[1200];
+    snprintf(png, sizeof png, "%s/kymo.png", sa);
+    const char *plot[] = {"plot", sa, "--figure", "umbilical-kymograph", "-o", png, NULL};
+    cli_result r = cli_run(NULL, plot);
+    cli_expect_status(&r, 2);
+    if (!strstr(r.err, "umbilical.nc") || !strstr(r.err, "output.umbilical_nc=always"))
+        fail_msg("plot of a spring run without umbilical.nc: %s", r.err);
+    assert_false(cli_path_exists(png));
+    cli_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_table_and_json),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_run_writes_umbilical_nc),
+        cmocka_unit_test(test_umbilical_nc_modes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

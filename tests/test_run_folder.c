@@ -164,7 +164,7 @@ static void interrupt_run(const char *name, int sig, int expect_status)
     char *csv1 = read_in(dir, "timeseries.csv"), *sum1 = read_in(dir, "summary.json");
     assert_string_equal(csv0, csv1);
     assert_string_equal(sum0, sum1);
-    assert_int_equal(cli_dir_count(dir), 3); /* CSV, summary, umbilical.nc */
+    assert_int_equal(cli_dir_count(dir), 2); /* CSV, summary (the spring writes no umbilical.nc) */
     if (expect_status >= 1000) {
         complete_run(dir, "sim.duration_s=2"); /* ... is cleared by the next writer */
         assert_int_equal(staging_left(dir), 0);
