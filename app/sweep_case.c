@@ -18,6 +18,7 @@
 #include "../sim/metrics.h"
 #include "atomic_file.h"
 #include "run_outputs.h"
+#include "run_umbilical.h"
 
 static double now_s(void)
 {
@@ -77,6 +78,13 @@ static int simulate(const char *base_scene, const gs_sweep_case *k, const gs_run
     if (gs_scene_load(&sc, base_scene, (const char *const *)k->sets, k->nsets, &err)) {
         gs_error_format(&err, message, (int)size);
         return -1;
+    }
+    /* a case that is to write umbilical.nc without its writer: found before
+     * simulating, and not the case's fault (-2) */
+    if (gs_run_umbilical_writes_nc(&sc) && gs_run_umbilical_load("sweep")) {
+        snprintf(message, size, "umbilical.nc: the netcdf module (glidesim-netcdf.so) is not installed");
+        gs_scene_free(&sc);
+        return -2;
     }
     gs_sim *sim = gs_sim_make(&sc.sim, &err);
     if (!sim) {
