@@ -68,8 +68,12 @@ static int table_alloc(gs_rao_table *t, int n_comp, gs_error *err)
     t->n_head = N_HEAD;
     t->d_head_rad = 2.0 * GS_PI / N_HEAD;
     size_t sz = (size_t)N_HEAD * GS_MODES * (size_t)(n_comp > 0 ? n_comp : 1);
-    t->re = calloc(sz, sizeof(double));
-    t->im = calloc(sz, sizeof(double));
+    /* Not zeroed: every element is written before it is read (a WAMIT table
+     * whole here, a box table row by row on first use, row_need). Zeroing
+     * 2 x 1.1 MB for a 128-component sea was 12 % of a 1 s run's
+     * instructions and put pages in memory that the rows never used. */
+    t->re = malloc(sz * sizeof(double));
+    t->im = malloc(sz * sizeof(double));
     if (!t->re || !t->im) {
         gs_rao_table_free(t);
         return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory for the RAO table");
