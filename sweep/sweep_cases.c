@@ -77,15 +77,21 @@ void gs_sweep_base_scene(const gs_sweep *sw, char *out, size_t size)
     gs_path_relative_to(sw->origin, sw->base_path, out, size);
 }
 
+/* The product of the axes' lengths, the bins and the seeds. Counted in
+ * double: three axes of a million points overflow any integer (each factor
+ * is at most 10^6, so the double is exact up to the limit). */
 static int count_cases(const gs_sweep *sw, long long *total, gs_error *err)
 {
-    long long n = sw->nseeds;
+    double n = sw->nseeds;
     for (int a = 0; a < sw->naxes; a++) n *= sw->axes[a].npoints;
     if (sw->scatter.present) n *= sw->scatter.nbins;
-    *total = n;
-    if (n > GS_SWEEP_MAX_CASES)
-        return gs_error_set(err, GS_ERR_INPUT, sw->origin, 0, NULL, "%lld cases: more than the %d a sweep may have", n,
+    if (n > 1e15)
+        return gs_error_set(err, GS_ERR_INPUT, sw->origin, 0, NULL, "%.3g cases: more than the %d a sweep may have", n,
                             GS_SWEEP_MAX_CASES);
+    if (n > GS_SWEEP_MAX_CASES)
+        return gs_error_set(err, GS_ERR_INPUT, sw->origin, 0, NULL, "%.0f cases: more than the %d a sweep may have", n,
+                            GS_SWEEP_MAX_CASES);
+    *total = (long long)n;
     return 0;
 }
 
@@ -146,7 +152,7 @@ static void fill_case(const gs_sweep *sw, const gs_sweep_cases *out, gs_sweep_ca
 int gs_sweep_expand(const gs_sweep *sw, gs_sweep_cases *out, gs_error *err)
 {
     memset(out, 0, sizeof *out);
-    long long total;
+    long long total = 0;
     if (count_cases(sw, &total, err)) return -1;
     int nv = 0;
     for (int a = 0; a < sw->naxes; a++) nv += sw->axes[a].nkeys;

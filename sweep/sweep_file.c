@@ -4,12 +4,14 @@
  * that sum to neither 1 nor 100 %. Whether a key is a scene key, and whether
  * its values are in range, is gs_sweep_check's job (it loads the scenes). */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "../scene/keys.h"
+#include "../scene/yaml_bounds.h"
 #include "sweep.h"
 
 const char *const GS_SWEEP_MONTH_NAMES[GS_SWEEP_MONTHS] = {"january",   "february", "march",    "april",
@@ -178,6 +180,59 @@ static int read_edges(const gs_ynode *n, const char *key, double *lo, double *hi
     return 0;
 }
 
+/* Finding the first entry of a list equal to an earlier one, by sorting
+ * (value, position) pairs: a list may have 100 000 entries (the YAML bound),
+ * and comparing every pair took minutes. "First" is the smallest position
+ * that repeats an earlier value, the entry a pairwise scan would name. */
+typedef struct indexed_seed {
+    uint64_t v;
+    int i;
+} indexed_seed;
+
+typedef struct indexed_text {
+    const char *s;
+    int i;
+} indexed_text;
+
+static int cmp_seed(const void *a, const void *b)
+{
+    const indexed_seed *x = a, *y = b;
+    if (x->v != y->v) return x->v < y->v ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
+}
+
+static int cmp_text(const void *a, const void *b)
+{
+    const indexed_text *x = a, *y = b;
+    int c = strcmp(x->s, y->s);
+    return c ? c : (x->i > y->i) - (x->i < y->i);
+}
+
+static int first_repeated_seed(const uint64_t *v, int n)
+{
+    indexed_seed *t = xcalloc((size_t)n, sizeof *t);
+    for (int i = 0; i < n; i++) t[i] = (indexed_seed){v[i], i};
+    qsort(t, (size_t)n, sizeof *t, cmp_seed);
+    int first = -1;
+    for (int i = 1; i < n; i++)
+        if (t[i].v == t[i - 1].v && (first < 0 || t[i].i < first)) first = t[i].i;
+    free(t);
+    return first;
+}
+
+/* s[k * stride] for k < n. */
+static int first_repeated_text(char *const *s, int n, int stride)
+{
+    indexed_text *t = xcalloc((size_t)n, sizeof *t);
+    for (int i = 0; i < n; i++) t[i] = (indexed_text){s[(size_t)i * (size_t)stride], i};
+    qsort(t, (size_t)n, sizeof *t, cmp_text);
+    int first = -1;
+    for (int i = 1; i < n; i++)
+        if (!strcmp(t[i].s, t[i - 1].s) && (first < 0 || t[i].i < first)) first = t[i].i;
+    free(t);
+    return first;
+}
+
 static int read_seeds(gs_sweep *sw, const gs_ynode *n, gs_error *err)
 {
     if (n->kind == GS_YNODE_SCALAR) {
@@ -191,12 +246,10 @@ static int read_seeds(gs_sweep *sw, const gs_ynode *n, gs_error *err)
     if (n->n == 0) return fail_at(err, n, "seeds", "an empty list of seeds (give a count or at least one seed)");
     sw->nseeds = n->n;
     sw->seed_list = xcalloc((size_t)n->n, sizeof *sw->seed_list);
-    for (int i = 0; i < n->n; i++) {
+    for (int i = 0; i < n->n; i++)
         if (read_uint64(n->items[i], "seeds", &sw->seed_list[i], err)) return -1;
-        for (int k = 0; k < i; k++)
-            if (sw->seed_list[k] == sw->seed_list[i])
-                return fail_at(err, n->items[i], "seeds", "this seed is listed twice");
-    }
+    int dup = first_repeated_seed(sw->seed_list, n->n);
+    if (dup >= 0) return fail_at(err, n->items[dup], "seeds", "this seed is listed twice");
     return 0;
 }
 
@@ -241,6 +294,12 @@ static int read_range(gs_sweep_axis *ax, const gs_ynode *n, const char *key, gs_
     for (int i = 0; i < ax->npoints; i++) {
         ax->values[i] = range_value(from + i * step);
         ax->value_nodes[i] = n;
+        /* the points rise or fall, so a repeat is next to its twin */
+        if (i && !strcmp(ax->values[i], ax->values[i - 1]))
+            return gs_key_error(err, n->items[2], key,
+                                "range: the step is too small for the values: two points are both %s (to the 12 "
+                                "significant digits a value is written with)",
+                                ax->values[i]);
     }
     return 0;
 }
@@ -260,10 +319,9 @@ static int read_list(gs_sweep_axis *ax, int k, const gs_ynode *n, const char *ke
     for (int i = 0; i < n->n; i++) {
         ax->values[i * ax->nkeys + k] = node_text(n->items[i]);
         ax->value_nodes[i * ax->nkeys + k] = n->items[i];
-        for (int j = 0; j < i; j++)
-            if (ax->nkeys == 1 && !strcmp(ax->values[j], ax->values[i]))
-                return fail_at(err, n->items[i], key, "this value is listed twice on the axis");
     }
+    int dup = ax->nkeys == 1 ? first_repeated_text(ax->values, n->n, 1) : -1;
+    if (dup >= 0) return fail_at(err, n->items[dup], key, "this value is listed twice on the axis");
     return 0;
 }
 
@@ -516,27 +574,21 @@ int gs_sweep_load(gs_sweep *sw, const char *path, gs_error *err)
 {
     memset(sw, 0, sizeof *sw);
     FILE *f = fopen(path, "rb");
-    if (!f) return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot open the sweep file");
-    char *buf = NULL;
-    size_t len = 0, cap = 0, got;
-    char chunk[65536];
-    while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) {
-        if (len + got > cap) {
-            cap = (len + got) * 2;
-            char *b = realloc(buf, cap);
-            if (!b) abort();
-            buf = b;
-        }
-        memcpy(buf + len, chunk, got);
-        len += got;
-    }
+    if (!f) return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot open the sweep file: %s", strerror(errno));
+    /* At most GS_YAML_MAX_BYTES + 1 bytes are read, so that a device or an
+     * endless pipe given as the sweep file ends (it grew memory forever). */
+    char *buf = xcalloc((size_t)GS_YAML_MAX_BYTES + 1, 1);
+    size_t len = fread(buf, 1, (size_t)GS_YAML_MAX_BYTES + 1, f);
     int bad = ferror(f);
     fclose(f);
-    if (bad) {
-        free(buf);
-        return gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot read the sweep file");
-    }
-    int rc = gs_sweep_parse(sw, buf ? buf : "", len, path, err);
+    int rc;
+    if (bad)
+        rc = gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "cannot read the sweep file");
+    else if (len > (size_t)GS_YAML_MAX_BYTES)
+        rc = gs_error_set(err, GS_ERR_INPUT, path, 0, NULL, "larger than %ld KiB; a sweep file is a few KiB",
+                          GS_YAML_MAX_BYTES / 1024);
+    else
+        rc = gs_sweep_parse(sw, buf, len, path, err);
     free(buf);
     return rc;
 }

@@ -14,3 +14,4 @@ gs_add_test(test_slurm_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_swee
             LABELS slurm NO_SANITIZE)
 add_dependencies(test_slurm_sweep glidesim)
 set_tests_properties(test_slurm_sweep PROPERTIES TIMEOUT 300)
+gs_add_test(test_sweep_bounds SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_bounds.c LIBS gs_sweep gs_scene gs_sim)
