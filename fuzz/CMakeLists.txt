@@ -1,7 +1,7 @@
 # fuzz: one libFuzzer harness per reader of outside input (scene and --set,
-# vehicle file, WAMIT, polar, PNG, CSV, JSON, baseline.json, OBJ). With
-# GLIDESIM_FUZZ (clang) they are libFuzzer targets and each gets a short
-# smoke run in ctest (label "fuzz"); in every build they replay the
+# vehicle file, WAMIT, polar, PNG, CSV, JSON, baseline.json, OBJ, sweep
+# file). With GLIDESIM_FUZZ (clang) they are libFuzzer targets and each gets
+# a short smoke run in ctest (label "fuzz"); in every build they replay the
 # regression inputs of tests/fuzz/<target>/ (label "sanitize"), through
 # fuzz_main.c when libFuzzer is not linked. `make fuzz` runs them longer.
 set(GS_FUZZ_SMOKE_SECONDS 10 CACHE STRING "seconds of each fuzz smoke run in ctest")
@@ -16,6 +16,7 @@ set(seeds_csv fuzz/seeds/csv)
 set(seeds_json fuzz/seeds/json tests/golden)
 set(seeds_baseline tests/golden)
 set(seeds_obj assets/models)
+set(seeds_sweep scenes/sweeps scenes/climate)
 
 set(libs_scene gs_scene gs_sim)
 set(libs_set gs_scene gs_sim)
@@ -27,11 +28,12 @@ set(libs_csv gs_plot gs_sim)
 set(libs_json gs_plot gs_sim)
 set(libs_baseline gs_scene gs_imgcheck gs_render gs_sim)
 set(libs_obj gs_render gs_sim)
+set(libs_sweep gs_sweep gs_scene gs_sim)
 set(extra_baseline ${PROJECT_SOURCE_DIR}/app/golden_baseline.c ${PROJECT_SOURCE_DIR}/app/golden_case.c ${PROJECT_SOURCE_DIR}/app/golden_identity.c
                    ${PROJECT_SOURCE_DIR}/app/atomic_file.c)
 
 set(GS_FUZZ_TARGETS "")
-foreach(t scene set vehicle wamit polar png csv json baseline obj)
+foreach(t scene set vehicle wamit polar png csv json baseline obj sweep)
   set(ok 1)
   foreach(lib ${libs_${t}})
     if(NOT TARGET ${lib})
