@@ -24,7 +24,9 @@ static void plot_usage(FILE *f)
     fprintf(f, "\n                 and from a sweep folder (glidesim sweep): speed-map (Hs x period\n"
                "                 heat map of a scatter sweep), speed-polar (speed against the relative\n"
                "                 wave direction), sweep-scatter [--x KEY] [--y COLUMN] (any result\n"
-               "                 against any varied key; default the first key and sg_speed_mean_m_s)");
+               "                 against any varied key; default the first key and sg_speed_mean_m_s),\n"
+               "                 slack-map and tension-map (as speed-map, for the slack fraction and\n"
+               "                 the maximum tension), climate-months (the expected speed per month)");
     fprintf(f, "\n  -o FILE        output; the extension picks PNG, SVG or PDF\n"
                "  --label L      legend label of the next run folder, in order (default: folder name)\n"
                "  --body B       sg, sf or both (default both: SF and SG where both apply)\n"

@@ -26,6 +26,7 @@
 #include "output_summary.h"
 #include "plot.h"
 #include "progress.h"
+#include "report_climate.h"
 #include "run_umbilical.h"
 #include "validation.h"
 
@@ -355,22 +356,6 @@ static int draw_figure(report *r, const report_fig *fg, gs_error *err)
 
 /* ---- page ----------------------------------------------------------------- */
 
-static void html_escape(FILE *f, const char *s)
-{
-    for (; *s; s++) {
-        if (*s == '<')
-            fputs("&lt;", f);
-        else if (*s == '>')
-            fputs("&gt;", f);
-        else if (*s == '&')
-            fputs("&amp;", f);
-        else if (*s == '"')
-            fputs("&quot;", f);
-        else
-            fputc(*s, f);
-    }
-}
-
 static void html_head(FILE *f, const report *r)
 {
     fprintf(f, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -398,15 +383,15 @@ static void html_head(FILE *f, const report *r)
 static void html_figure(FILE *f, const report_fig *fg)
 {
     fprintf(f, "<figure id=\"%s\">\n<img src=\"figures/%s.png\" alt=\"", fg->file, fg->file);
-    html_escape(f, fg->caption);
+    gs_report_html_escape(f, fg->caption);
     fprintf(f, "\">\n<figcaption>");
     if (fg->paper_fig)
         fprintf(f, "<b>Paper Figure %d.</b> ", fg->paper_fig);
     else
         fprintf(f, "<b>Extra.</b> ");
-    html_escape(f, fg->caption);
+    gs_report_html_escape(f, fg->caption);
     fprintf(f, " <span class=\"note\">");
-    html_escape(f, fg->note);
+    gs_report_html_escape(f, fg->note);
     fprintf(f,
             "</span> <span class=\"files\">[<a href=\"figures/%s.svg\">SVG</a> "
             "<a href=\"figures/%s.pdf\">PDF</a> <a href=\"figures/%s.png\">PNG</a>]</span>"
@@ -648,10 +633,13 @@ static int report_make(report *r, gs_error *err)
 
 int gs_cmd_report(int argc, char **argv)
 {
-    const char *seeds_s = NULL, *scenes = NULL;
+    const char *seeds_s = NULL, *scenes = NULL, *sweep = NULL;
     const gs_cli_option opts[] = {
         {"--seeds", "N", "seeds per scene for Tables 6 and 7 (default 8, as docs/validation.md)", &seeds_s, NULL},
         {"--scenes", "DIR", "the paper's scenes (default scenes/paper, else the shipped ones)", &scenes, NULL},
+        {"--sweep", "SWEEP_DIR",
+         "instead: the climate page of a finished scatter-diagram sweep folder (default -o SWEEP_DIR/report)", &sweep,
+         NULL},
         {NULL, NULL, NULL, NULL, NULL},
     };
     const gs_cli_desc desc = {
@@ -660,7 +648,11 @@ int gs_cmd_report(int argc, char **argv)
                    "conditions A-D), draws every figure for them (SVG, PDF, PNG) and writes\n"
                    "DIR/index.html (works offline) with the Table 6 / Table 7 comparison.",
         .details = "Output: DIR/index.html, DIR/figures/, DIR/runs/<scene>/ (default DIR: out/report).\n"
-                   "--set is refused: figures and tables must come from the same scenes.",
+                   "--set is refused: figures and tables must come from the same scenes.\n"
+                   "With --sweep SWEEP_DIR: DIR/index.html with the occurrence-weighted speed, slack\n"
+                   "and tension of the sweep's climate.json (over the year, per Hs x period bin,\n"
+                   "by month), the speed-map, slack-map, tension-map and climate-months figures,\n"
+                   "and copies of climate.json and results.csv in DIR/data/; nothing is simulated.",
         .options = opts,
         .no_scene = 1,
         .no_set = 1,
@@ -670,6 +662,17 @@ int gs_cmd_report(int argc, char **argv)
     int rc = gs_cli_parse(&cli, &desc, argc, argv);
     if (rc == GS_CLI_DONE) return 0;
     if (rc != GS_CLI_OK) return 2;
+    if (sweep) {
+        char out[1100];
+        snprintf(out, sizeof out, "%s", cli.out_dir ? cli.out_dir : "");
+        if (!cli.out_dir) snprintf(out, sizeof out, "%s/report", sweep);
+        int st = seeds_s || scenes || cli.nsets > 0 ? 2 : 0;
+        if (st) fprintf(stderr, "glidesim: report: --sweep takes no --seeds, --scenes or --set\n");
+        if (!st) st = gs_report_climate(sweep, out, cli.quiet);
+        gs_cli_free(&cli);
+        gs_plot_shutdown();
+        return st;
+    }
     report *r = calloc(1, sizeof *r);
     if (!r) return 1;
     gs_error err;

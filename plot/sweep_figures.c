@@ -18,8 +18,9 @@
 
 int gs_sweep_figure_from_name(const char *name)
 {
-    static const char *const NAMES[] = {"speed-map", "speed-polar", "sweep-scatter"};
-    for (int i = 0; i < 3; i++)
+    static const char *const NAMES[] = {"speed-map", "speed-polar", "sweep-scatter",
+                                        "slack-map", "tension-map", "climate-months"};
+    for (int i = 0; i < 6; i++)
         if (!strcmp(name, NAMES[i])) return i;
     return -1;
 }
@@ -270,8 +271,29 @@ static void text_at(cairo_t *cr, double font_pt, const char *markup, double x, d
     g_object_unref(l);
 }
 
-static int draw_speed_map(cairo_t *cr, double w, double h, const gs_sweep_plot_desc *d, gs_error *err)
+/* What a heat map over the bins shows: a by_bin key of climate.json, its
+ * occurrence-weighted expectation, and how to print both. */
+typedef struct map_spec {
+    const char *bin_key, *expected_key;
+    const char *what;  /* "mean SG speed (m/s) over the seeds" */
+    const char *cell;  /* printf of one cell's value */
+    double cell_scale; /* 100 for percent */
+    const char *year;  /* printf of the expectation, with its unit */
+    int high_is_bad;   /* ramp reversed: bright for the good end */
+} map_spec;
+
+static const map_spec MAPS[] = {
+    [GS_SWEEP_FIG_SPEED_MAP] = {"sg_speed_mean_m_s", "expected_sg_speed_m_s", "mean SG speed (m/s)",
+                                "%.3f", 1, "%.3f m/s", 0},
+    [GS_SWEEP_FIG_SLACK_MAP] = {"slack_fraction", "expected_slack_fraction",
+                                "slack (% of steps)", "%.1f", 100, "%.1f %%", 1},
+    [GS_SWEEP_FIG_TENSION_MAP] = {"tension_max_n", "expected_tension_max_n",
+                                  "max. tension (kN)", "%.2f", 1e-3, "%.2f kN", 1},
+};
+
+static int draw_map(cairo_t *cr, double w, double h, const gs_sweep_plot_desc *d, gs_error *err)
 {
+    const map_spec *ms = &MAPS[d->figure];
     char path[1200];
     snprintf(path, sizeof path, "%s/climate.json", d->dir);
     gs_json cj;
@@ -291,7 +313,7 @@ static int draw_speed_map(cairo_t *cr, double w, double h, const gs_sweep_plot_d
         cx[2 * i + 1] = tp->items[1].number;
         cy[2 * i] = hs->items[0].number;
         cy[2 * i + 1] = hs->items[1].number;
-        double u = gs_json_get_number(b, "sg_speed_mean_m_s", NAN);
+        double u = ms->cell_scale * gs_json_get_number(b, ms->bin_key, NAN);
         if (isfinite(u)) {
             lo = fmin(lo, u);
             hi = fmax(hi, u);
@@ -300,11 +322,12 @@ static int draw_speed_map(cairo_t *cr, double w, double h, const gs_sweep_plot_d
     gs_chart ch;
     setup_chart(&ch, d);
     ch.x_tight = 1;
-    double speed = gs_json_get_number(&cj, "expected_sg_speed_m_s", NAN);
+    ch.y_tight = 1; /* the bins' edges, not padded below Hs 0 */
+    char year[64];
+    snprintf(year, sizeof year, ms->year, ms->cell_scale * gs_json_get_number(&cj, ms->expected_key, NAN));
     snprintf(ch.xlabel, sizeof ch.xlabel,
-             "peak period <i>T</i>p (s)\n<small>cells: mean SG speed (m/s) over the seeds, and occurrence; "
-             "over the year %.3f m/s</small>",
-             speed);
+             "peak period <i>T</i>p (s)\n<small>cells: %.20s, seed mean; occurrence. Year: %.12s</small>",
+             ms->what, year);
     snprintf(ch.ylabel, sizeof ch.ylabel, "significant wave height <i>H</i>s (m)");
     gs_line_style none = {{0, 0, 0}, 0, GS_DASH_SOLID, GS_MARK_NONE, 0};
     gs_chart_add_series(&ch, cx, cy, 0, (size_t)nb * 2, none, 0);
@@ -315,22 +338,24 @@ static int draw_speed_map(cairo_t *cr, double w, double h, const gs_sweep_plot_d
         double fpt = ch.font_pt * 0.78;
         for (int i = 0; i < nb; i++) {
             const gs_json *b = &bins->items[i];
-            double u = gs_json_get_number(b, "sg_speed_mean_m_s", NAN);
+            double u = ms->cell_scale * gs_json_get_number(b, ms->bin_key, NAN);
             double wt = gs_json_get_number(b, "weight", NAN);
             double x0 = info.area_x + (cx[2 * i] - info.xmin) / (info.xmax - info.xmin) * info.area_w;
             double x1 = info.area_x + (cx[2 * i + 1] - info.xmin) / (info.xmax - info.xmin) * info.area_w;
             double y0 = info.area_y + info.area_h - (cy[2 * i] - info.ymin) / (info.ymax - info.ymin) * info.area_h;
             double y1 = info.area_y + info.area_h - (cy[2 * i + 1] - info.ymin) / (info.ymax - info.ymin) * info.area_h;
-            gs_rgb c = isfinite(u) ? ramp(hi > lo ? (u - lo) / (hi - lo) : 0.5) : (gs_rgb){0.85, 0.85, 0.85};
+            double f = hi > lo ? (u - lo) / (hi - lo) : 0.5;
+            gs_rgb c = isfinite(u) ? ramp(ms->high_is_bad ? 1 - f : f) : (gs_rgb){0.85, 0.85, 0.85};
             cairo_rectangle(cr, x0, y1, x1 - x0, y0 - y1);
             cairo_set_source_rgb(cr, c.r, c.g, c.b);
             cairo_fill_preserve(cr);
             cairo_set_source_rgb(cr, 1, 1, 1);
             cairo_set_line_width(cr, 0.8);
             cairo_stroke(cr);
-            char txt[96];
+            char txt[96], val[32];
+            snprintf(val, sizeof val, ms->cell, u);
             if (isfinite(u))
-                snprintf(txt, sizeof txt, "<b>%.3f</b>\n%.2f %%", u, 100 * wt);
+                snprintf(txt, sizeof txt, "<b>%s</b>\n%.2f %%", val, 100 * wt);
             else
                 snprintf(txt, sizeof txt, "failed\n%.2f %%", 100 * wt);
             double lum = 0.3 * c.r + 0.59 * c.g + 0.11 * c.b;
@@ -338,7 +363,7 @@ static int draw_speed_map(cairo_t *cr, double w, double h, const gs_sweep_plot_d
             if (y0 - y1 > 2.3 * fpt) {
                 text_at(cr, fpt, txt, 0.5 * (x0 + x1), 0.5 * (y0 + y1), tc);
             } else if (y0 - y1 > 1.1 * fpt) { /* a thin row: the numbers on one line */
-                if (isfinite(u)) snprintf(txt, sizeof txt, "<b>%.3f</b>  %.2f %%", u, 100 * wt);
+                if (isfinite(u)) snprintf(txt, sizeof txt, "<b>%s</b>  %.2f %%", val, 100 * wt);
                 text_at(cr, fpt, txt, 0.5 * (x0 + x1), 0.5 * (y0 + y1), tc);
             }
         }
@@ -346,6 +371,43 @@ static int draw_speed_map(cairo_t *cr, double w, double h, const gs_sweep_plot_d
     }
     free(cx);
     free(cy);
+    gs_json_free(&cj);
+    return rc;
+}
+
+/* climate.json's by_month: the expected speed per month, and the yearly
+ * value as a dashed line. */
+static int draw_months(cairo_t *cr, double w, double h, const gs_sweep_plot_desc *d, gs_error *err)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/climate.json", d->dir);
+    gs_json cj;
+    if (gs_json_load(path, &cj, err)) return -1;
+    const gs_json *bm = gs_json_get(&cj, "by_month");
+    if (!bm || bm->type != GS_JSON_OBJECT || bm->n != 12) {
+        gs_json_free(&cj);
+        return gs_error_set(err, GS_ERR_INPUT, path, 0, "by_month",
+                            "no monthly weights (the sweep's scatter has no months table)");
+    }
+    double x[12], y[12], yx[2] = {0.5, 12.5}, yy[2];
+    for (int m = 0; m < 12; m++) {
+        x[m] = m + 1;
+        y[m] = gs_json_get_number(&bm->items[m], "expected_sg_speed_m_s", NAN);
+    }
+    yy[0] = yy[1] = gs_json_get_number(&cj, "expected_sg_speed_m_s", NAN);
+    gs_chart ch;
+    setup_chart(&ch, d);
+    ch.x_tight = 1;
+    snprintf(ch.xlabel, sizeof ch.xlabel, "month (1 = January)");
+    snprintf(ch.ylabel, sizeof ch.ylabel, "expected SG speed (m/s)");
+    gs_line_style line = {gs_chart_palette(0), 1.3, GS_DASH_SOLID, GS_MARK_CIRCLE, 3.2};
+    gs_line_style year = {gs_chart_palette(1), 1.0, GS_DASH_DASHED, GS_MARK_NONE, 0};
+    gs_chart_add_series(&ch, x, y, 12, 12, line, 1);
+    gs_chart_add_series(&ch, yx, yy, 2, 2, year, 0);
+    gs_chart_add_legend(&ch, "occurrence-weighted over the month's sea states", line);
+    gs_chart_add_legend(&ch, "over the year", year);
+    int rc = gs_chart_draw(&ch, cr, w, h, d->info);
+    if (rc) gs_error_set(err, GS_ERR_INPUT, path, 0, "by_month", "no month has a finished case");
     gs_json_free(&cj);
     return rc;
 }
@@ -489,11 +551,15 @@ int gs_sweep_plot_draw(cairo_t *cr, double width, double height, const gs_sweep_
 {
     switch (d->figure) {
         case GS_SWEEP_FIG_SPEED_MAP:
-            return draw_speed_map(cr, width, height, d, err);
+        case GS_SWEEP_FIG_SLACK_MAP:
+        case GS_SWEEP_FIG_TENSION_MAP:
+            return draw_map(cr, width, height, d, err);
         case GS_SWEEP_FIG_SPEED_POLAR:
             return draw_polar(cr, width, height, d, err);
         case GS_SWEEP_FIG_SCATTER:
             return draw_scatter(cr, width, height, d, err);
+        case GS_SWEEP_FIG_MONTHS:
+            return draw_months(cr, width, height, d, err);
     }
     return gs_error_set(err, GS_ERR_INPUT, NULL, 0, NULL, "unknown sweep figure");
 }

@@ -1,6 +1,7 @@
 /* sweep_figures: figures of a sweep folder (glidesim sweep's results.csv,
  * climate.json and case summaries): speed-map (mean SG speed over the Hs x
- * period bins of a scatter diagram, occurrence weights written in), speed-polar
+ * period bins of a scatter diagram, occurrence weights written in; slack-map and
+ * tension-map the same for the slack fraction and the maximum tension), speed-polar
  * (mean speed against the wave direction relative to the heading, one curve
  * per Hs, like a sailing polar) and sweep-scatter (any result column against
  * any varied key: every case a point, the mean per value a line). */
@@ -15,7 +16,10 @@
 typedef enum gs_sweep_figure {
     GS_SWEEP_FIG_SPEED_MAP = 0,
     GS_SWEEP_FIG_SPEED_POLAR,
-    GS_SWEEP_FIG_SCATTER
+    GS_SWEEP_FIG_SCATTER,
+    GS_SWEEP_FIG_SLACK_MAP,   /* slack fraction per bin, as speed-map */
+    GS_SWEEP_FIG_TENSION_MAP, /* maximum tension per bin, as speed-map */
+    GS_SWEEP_FIG_MONTHS       /* climate-months: the expected speed per month */
 } gs_sweep_figure;
 
 /* -1 when name is not a sweep figure. */

@@ -277,13 +277,14 @@ int gs_climate_compute(const gs_sweep *sw, const gs_sweep_cases *c, const gs_swe
     cl->bin_speed_m_s = calloc((size_t)nb, sizeof *cl->bin_speed_m_s);
     cl->bin_speed_spread_m_s = calloc((size_t)nb, sizeof *cl->bin_speed_spread_m_s);
     cl->bin_slack_fraction = calloc((size_t)nb, sizeof *cl->bin_slack_fraction);
+    cl->bin_tension_max_n = calloc((size_t)nb, sizeof *cl->bin_tension_max_n);
     cl->bin_cases_ok = calloc((size_t)nb, sizeof *cl->bin_cases_ok);
     double *below = calloc((size_t)nb, sizeof *below), *tmax = calloc((size_t)nb, sizeof *tmax);
     double *snaps = calloc((size_t)nb, sizeof *snaps), *fat = calloc((size_t)nb, sizeof *fat);
     double *sum2 = calloc((size_t)nb, sizeof *sum2), *w = calloc((size_t)nb, sizeof *w);
     int *nsnaps = calloc((size_t)nb, sizeof *nsnaps), *nfat = calloc((size_t)nb, sizeof *nfat);
-    if (!cl->bin_speed_m_s || !cl->bin_speed_spread_m_s || !cl->bin_slack_fraction || !cl->bin_cases_ok || !below ||
-        !tmax || !snaps || !fat || !sum2 || !w || !nsnaps || !nfat)
+    if (!cl->bin_speed_m_s || !cl->bin_speed_spread_m_s || !cl->bin_slack_fraction || !cl->bin_tension_max_n ||
+        !cl->bin_cases_ok || !below || !tmax || !snaps || !fat || !sum2 || !w || !nsnaps || !nfat)
         abort();
     /* case order: sums run in the same order whatever ran the cases */
     for (int r = 0; r < c->n; r++) {
@@ -312,6 +313,7 @@ int gs_climate_compute(const gs_sweep *sw, const gs_sweep_cases *c, const gs_swe
         int n = cl->bin_cases_ok[b];
         if (!n) {
             cl->bin_speed_m_s[b] = cl->bin_speed_spread_m_s[b] = cl->bin_slack_fraction[b] = NAN;
+            cl->bin_tension_max_n[b] = NAN;
             continue;
         }
         double m = cl->bin_speed_m_s[b] / n, v = sum2[b] / n - m * m;
@@ -320,6 +322,7 @@ int gs_climate_compute(const gs_sweep *sw, const gs_sweep_cases *c, const gs_swe
         cl->bin_slack_fraction[b] /= n;
         below[b] /= n;
         tmax[b] /= n;
+        cl->bin_tension_max_n[b] = tmax[b];
         snaps[b] = nsnaps[b] == n ? snaps[b] / n : NAN;
         fat[b] = nfat[b] == n ? fat[b] / n : NAN;
         w[b] = sc->bins[b].weight;
@@ -361,6 +364,7 @@ void gs_climate_free(gs_climate *cl)
     free(cl->bin_speed_m_s);
     free(cl->bin_speed_spread_m_s);
     free(cl->bin_slack_fraction);
+    free(cl->bin_tension_max_n);
     free(cl->bin_cases_ok);
     memset(cl, 0, sizeof *cl);
 }
@@ -416,6 +420,7 @@ void gs_climate_write_json(const gs_sweep *sw, const gs_climate *cl, FILE *f)
         key_number(&j, "sg_speed_mean_m_s", cl->bin_speed_m_s[b]);
         key_number(&j, "sg_speed_seed_std_m_s", cl->bin_speed_spread_m_s[b]);
         key_number(&j, "slack_fraction", cl->bin_slack_fraction[b]);
+        key_number(&j, "tension_max_n", cl->bin_tension_max_n[b]);
         gs_json_object_end(&j);
     }
     gs_json_array_end(&j);
@@ -438,25 +443,28 @@ void gs_climate_write_json(const gs_sweep *sw, const gs_climate *cl, FILE *f)
     fputc('\n', f);
 }
 
+int gs_sweep_edges_insert(double (*list)[2], int n, double lo, double hi)
+{
+    for (int k = 0; k < n; k++)
+        if (list[k][0] == lo && list[k][1] == hi) return n;
+    int at = n++;
+    while (at > 0 && (list[at - 1][0] > lo || (list[at - 1][0] == lo && list[at - 1][1] > hi))) {
+        list[at][0] = list[at - 1][0];
+        list[at][1] = list[at - 1][1];
+        at--;
+    }
+    list[at][0] = lo;
+    list[at][1] = hi;
+    return n;
+}
+
 /* Distinct edges of one bin dimension, sorted: the table's rows / columns. */
 static int distinct(const gs_sweep_scatter *sc, int period, double (*out)[2])
 {
     int n = 0;
-    for (int i = 0; i < sc->nbins; i++) {
-        double lo = period ? sc->bins[i].period_lo_s : sc->bins[i].hs_lo_m;
-        double hi = period ? sc->bins[i].period_hi_s : sc->bins[i].hs_hi_m;
-        int seen = 0;
-        for (int k = 0; k < n; k++) seen |= out[k][0] == lo && out[k][1] == hi;
-        if (seen) continue;
-        int at = n++;
-        while (at > 0 && (out[at - 1][0] > lo || (out[at - 1][0] == lo && out[at - 1][1] > hi))) {
-            out[at][0] = out[at - 1][0];
-            out[at][1] = out[at - 1][1];
-            at--;
-        }
-        out[at][0] = lo;
-        out[at][1] = hi;
-    }
+    for (int i = 0; i < sc->nbins; i++)
+        n = gs_sweep_edges_insert(out, n, period ? sc->bins[i].period_lo_s : sc->bins[i].hs_lo_m,
+                                  period ? sc->bins[i].period_hi_s : sc->bins[i].hs_hi_m);
     return n;
 }
 

@@ -73,6 +73,7 @@ typedef struct gs_climate {
     double *bin_speed_m_s;        /* per bin: mean over seeds (NaN none finished) */
     double *bin_speed_spread_m_s; /* std between its seeds */
     double *bin_slack_fraction;
+    double *bin_tension_max_n; /* mean of its seeds' maximum tension */
     int *bin_cases_ok;
     int has_months;
     gs_climate_month months[GS_SWEEP_MONTHS];
@@ -81,6 +82,11 @@ typedef struct gs_climate {
 int gs_climate_compute(const gs_sweep *sw, const gs_sweep_cases *c, const gs_sweep_outcomes *o, gs_climate *out);
 void gs_climate_free(gs_climate *cl);
 void gs_climate_write_json(const gs_sweep *sw, const gs_climate *cl, FILE *f);
+/* Adds the bin edges [lo, hi] to list (n entries, sorted by lo then hi,
+ * room for one more) unless there; returns the new count. The rows and
+ * columns of the Hs x period tables. */
+int gs_sweep_edges_insert(double (*list)[2], int n, double lo, double hi);
+
 /* The Hs x period table of mean speeds and weights, and the expectations. */
 void gs_climate_print(const gs_sweep *sw, const gs_climate *cl, FILE *f);
 

@@ -15,3 +15,10 @@ gs_add_test(test_slurm_sweep SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_swee
 add_dependencies(test_slurm_sweep glidesim)
 set_tests_properties(test_slurm_sweep PROPERTIES TIMEOUT 300)
 gs_add_test(test_sweep_bounds SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_bounds.c LIBS gs_sweep gs_scene gs_sim)
+# The climate figures drawn from a hand-made sweep folder, and the report's
+# climate page of it through the program.
+if(TARGET gs_plot)
+  gs_add_test(test_sweep_report SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_report.c
+              ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c LIBS gs_plot)
+  add_dependencies(test_sweep_report glidesim)
+endif()
