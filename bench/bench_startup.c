@@ -7,8 +7,9 @@
  * libraries loaded late with dlopen count too). Memory and library counts do
  * not depend on how busy the machine is; wall times do.
  * For the 200 s run it also times the simulation alone in this process (load,
- * set up, integrate: what bench_sim measures), wall and CPU, to show what
- * the process adds.
+ * set up, integrate: what bench_sim measures), wall and CPU, once after each
+ * process so that the two see the same load, and reports the median of the
+ * pairs' ratios: what the process adds.
  * Usage: bench_startup [GLIDESIM] [REPEATS]  (default build/glidesim, 7);
  * run from the source folder (it reads scenes/ and tests/golden/). */
 #define _POSIX_C_SOURCE 200809L
@@ -117,30 +118,29 @@ static double cpu_now_s(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/* Median wall and CPU time of the simulation alone; 0 or -1. */
-static int sim_alone_s(const char *scene, int repeats, double *wall_s, double *cpu_s)
+/* One run of the simulation alone, wall and CPU time; 0 or -1. */
+static int sim_alone_once(const char *scene, double *wall_s, double *cpu_s)
 {
-    double t[MAX_REPEATS], c[MAX_REPEATS];
-    for (int k = 0; k < repeats; k++) {
-        gs_scene sc;
-        gs_error err;
-        double t0 = now_s(), c0 = cpu_now_s();
-        if (gs_scene_load(&sc, scene, NULL, 0, &err)) return -1;
-        gs_sim *sim = gs_sim_make(&sc.sim, &err);
-        gs_record rec;
-        gs_record_init(&rec);
-        if (!sim || gs_sim_run(sim, &rec, NULL, NULL, &err)) return -1;
-        t[k] = now_s() - t0;
-        c[k] = cpu_now_s() - c0;
-        gs_record_free(&rec);
-        gs_sim_free(sim);
-        gs_scene_free(&sc);
-    }
-    qsort(t, (size_t)repeats, sizeof(double), cmp);
-    qsort(c, (size_t)repeats, sizeof(double), cmp);
-    *wall_s = t[repeats / 2];
-    *cpu_s = c[repeats / 2];
-    return 0;
+    gs_scene sc;
+    gs_error err;
+    double t0 = now_s(), c0 = cpu_now_s();
+    if (gs_scene_load(&sc, scene, NULL, 0, &err)) return -1;
+    gs_sim *sim = gs_sim_make(&sc.sim, &err);
+    gs_record rec;
+    gs_record_init(&rec);
+    int rc = !sim || gs_sim_run(sim, &rec, NULL, NULL, &err) ? -1 : 0;
+    *wall_s = now_s() - t0;
+    *cpu_s = cpu_now_s() - c0;
+    gs_record_free(&rec);
+    gs_sim_free(sim);
+    gs_scene_free(&sc);
+    return rc;
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof(double), cmp);
+    return v[n / 2];
 }
 
 int main(int argc, char **argv)
@@ -170,9 +170,11 @@ int main(int argc, char **argv)
     printf("%s, median of %d runs (wall time depends on the machine's load; memory and libraries do not)\n\n", prog,
            repeats);
     printf("| command | wall (ms) | CPU (ms) | peak RSS (MiB) | shared libraries |\n|---|---|---|---|---|\n");
-    double run200_s = 0, run200_cpu_s = 0;
+    double sim_wall[MAX_REPEATS], sim_cpu[MAX_REPEATS], ratio_wall[MAX_REPEATS], ratio_cpu[MAX_REPEATS];
+    int have200 = 0;
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         double wall[MAX_REPEATS], cpu[MAX_REPEATS], rss[MAX_REPEATS];
+        int is200 = !strcmp(cases[c].label, RUN_200);
         for (int k = 0; k < repeats; k++) {
             long kib;
             int rc = run_once(prog, cases[c].argv, NULL, &wall[k], &cpu[k], &kib, NULL);
@@ -181,6 +183,16 @@ int main(int argc, char **argv)
                 return 1;
             }
             rss[k] = kib / 1024.0;
+            /* the simulation alone right after each process, so that both
+             * see the same load; the ratio is taken per pair */
+            if (is200) {
+                if (sim_alone_once(SCENE_B, &sim_wall[k], &sim_cpu[k])) {
+                    fprintf(stderr, "bench_startup: the simulation of %s failed\n", SCENE_B);
+                    return 1;
+                }
+                ratio_wall[k] = wall[k] / sim_wall[k];
+                ratio_cpu[k] = cpu[k] / sim_cpu[k];
+            }
         }
         qsort(wall, (size_t)repeats, sizeof(double), cmp);
         qsort(cpu, (size_t)repeats, sizeof(double), cmp);
@@ -188,17 +200,13 @@ int main(int argc, char **argv)
         int libs = count_libraries(prog, cases[c].argv);
         printf("| `%s` | %.1f | %.1f | %.1f | %d |\n", cases[c].label, wall[repeats / 2] * 1e3, cpu[repeats / 2] * 1e3,
                rss[repeats / 2], libs);
-        if (!strcmp(cases[c].label, RUN_200)) {
-            run200_s = wall[repeats / 2];
-            run200_cpu_s = cpu[repeats / 2];
-        }
+        have200 |= is200;
     }
-    double sim_s, sim_cpu_s;
-    if (sim_alone_s(SCENE_B, repeats, &sim_s, &sim_cpu_s) == 0)
-        printf("\nsimulation alone (load + set up + run, in process): %.1f ms wall, %.1f ms CPU; the 200 s `run` "
-               "process takes %+.1f %% wall, %+.1f %% CPU\n",
-               sim_s * 1e3, sim_cpu_s * 1e3, 100.0 * (run200_s / sim_s - 1.0),
-               100.0 * (run200_cpu_s / sim_cpu_s - 1.0));
+    if (have200)
+        printf("\nsimulation alone (load + set up + run, in process, after each 200 s `run` process): %.1f ms wall, "
+               "%.1f ms CPU; the process takes %+.1f %% wall, %+.1f %% CPU (medians of the pairs' ratios)\n",
+               median(sim_wall, repeats) * 1e3, median(sim_cpu, repeats) * 1e3,
+               100.0 * (median(ratio_wall, repeats) - 1.0), 100.0 * (median(ratio_cpu, repeats) - 1.0));
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf %s", out);
     if (system(cmd)) return 1;
