@@ -21,6 +21,7 @@
 #include "run_dir.h"
 #include "cli_common.h"
 #include "data_dir.h"
+#include "interrupt.h"
 #include "commands.h"
 #include "output_csv.h"
 #include "output_summary.h"
@@ -227,6 +228,8 @@ typedef struct report {
     gs_cable_record cables[SC_COUNT]; /* umbilical.nc of each run */
     int loaded[SC_COUNT];
     gs_validation val;
+    gs_progress *val_progress; /* while the validation runs */
+    char at[160];              /* what runs now, for a stop message: "figure 3 of 20" */
 } report;
 
 /* ---- runs ----------------------------------------------------------------- */
@@ -235,7 +238,7 @@ static int on_run_progress(void *user, double t_s, double duration_s)
 {
     (void)duration_s;
     gs_progress_update((gs_progress *)user, t_s);
-    return 0;
+    return gs_interrupted(); /* nonzero stops the run */
 }
 
 /* timeseries.csv and summary.json, both or neither. */
@@ -292,6 +295,7 @@ static int run_scene(report *r, int k, gs_error *err)
     if (rc == 0) {
         char label[200];
         snprintf(label, sizeof label, "report: run %d/%d %s", k + 1, SC_COUNT, RUN_NAMES[k]);
+        snprintf(r->at, sizeof r->at, "run %d of %d (%s)", k + 1, SC_COUNT, RUN_NAMES[k]);
         gs_progress_desc pd = {.label = label, .unit = "s", .total = sc.sim.duration_s, .quiet = r->quiet};
         gs_progress prog = gs_progress_make(&pd);
         gs_record rec;
@@ -569,11 +573,12 @@ static int write_page(const report *r, gs_error *err)
 
 /* ---- command -------------------------------------------------------------- */
 
-static void on_val_progress(void *user, int done, int total, const char *what)
+static int on_val_progress(void *user, int done, int total, const char *what)
 {
-    (void)total;
-    (void)what;
-    gs_progress_update((gs_progress *)user, done);
+    report *r = user;
+    snprintf(r->at, sizeof r->at, "validation run %d of %d (%s)", done + 1, total, what);
+    gs_progress_update(r->val_progress, done);
+    return gs_interrupted(); /* nonzero stops the validation */
 }
 
 static int is_dir(const char *p)
@@ -599,7 +604,8 @@ static int report_write(report *r, gs_error *err)
     gs_progress_desc fd = {.label = "report: figures", .unit = "figures", .total = N_FIGS, .quiet = r->quiet};
     gs_progress fp = gs_progress_make(&fd);
     for (int i = 0; i < N_FIGS; i++) {
-        if (draw_figure(r, &FIGS[i], err)) {
+        snprintf(r->at, sizeof r->at, "figure %d of %d", i + 1, N_FIGS);
+        if (gs_interrupted() || draw_figure(r, &FIGS[i], err)) {
             gs_progress_finish(&fp, 0);
             return -1;
         }
@@ -608,19 +614,25 @@ static int report_write(report *r, gs_error *err)
     gs_progress_finish(&fp, 1);
     gs_progress_desc vd = {.label = "report: validation", .unit = "runs", .total = r->seeds * 9.0, .quiet = r->quiet};
     gs_progress vp = gs_progress_make(&vd);
-    int rc = gs_validation_run(&r->val, r->scene_dir, r->seeds, on_val_progress, &vp, err);
+    r->val_progress = &vp;
+    int rc = gs_validation_run(&r->val, r->scene_dir, r->seeds, on_val_progress, r, err);
     gs_progress_finish(&vp, rc == 0);
+    r->val_progress = NULL;
     if (rc) return -1;
-    return write_page(r, err);
+    snprintf(r->at, sizeof r->at, "the page");
+    return gs_interrupted() ? -1 : write_page(r, err);
 }
 
 /* The whole report is one run folder (run_dir.h): written privately and
  * swapped in at the end, so an old index.html never sits beside new
- * figures, and a second report into the folder is refused. */
+ * figures, and a second report into the folder is refused. SIGINT/SIGTERM
+ * stop it at the next simulation step or figure (interrupt.h): the staging
+ * folder is removed and DIR left as it was. Returns the exit status. */
 static int report_make(report *r, gs_error *err)
 {
+    gs_interrupt_install(); /* first: a signal from now on leaves nothing behind */
     gs_run_dir *rd = gs_run_dir_open(r->shown, "report", err);
-    if (!rd) return -1;
+    if (!rd) return fail(r, err);
     gs_run_dir_path(rd, "", r->out, sizeof r->out);
     r->out[strlen(r->out) - 1] = '\0'; /* no trailing '/' */
     int rc = report_write(r, err);
@@ -628,7 +640,12 @@ static int report_make(report *r, gs_error *err)
         gs_run_dir_abort(rd);
     else
         rc = gs_run_dir_commit(rd, err);
-    return rc;
+    /* a signal during the commit came too late to stop it: the report is whole */
+    if (rc && gs_interrupted()) {
+        gs_interrupt_report(r->shown, r->at);
+        return gs_interrupt_exit_status();
+    }
+    return rc ? fail(r, err) : 0;
 }
 
 int gs_cmd_report(int argc, char **argv)
@@ -652,7 +669,9 @@ int gs_cmd_report(int argc, char **argv)
                    "With --sweep SWEEP_DIR: DIR/index.html with the occurrence-weighted speed, slack\n"
                    "and tension of the sweep's climate.json (over the year, per Hs x period bin,\n"
                    "by month), the speed-map, slack-map, tension-map and climate-months figures,\n"
-                   "and copies of climate.json and results.csv in DIR/data/; nothing is simulated.",
+                   "and copies of climate.json and results.csv in DIR/data/; nothing is simulated.\n"
+                   "DIR is replaced whole at the end; SIGINT/SIGTERM stop the report at the next\n"
+                   "simulation step or figure, leave DIR as it was and exit 130/143.",
         .options = opts,
         .no_scene = 1,
         .no_set = 1,
@@ -703,7 +722,7 @@ int gs_cmd_report(int argc, char **argv)
         fprintf(stderr, "glidesim: %s: no such folder of scenes (see --scenes)\n", r->scene_dir);
         status = 2;
     }
-    if (status == 0 && report_make(r, &err)) status = fail(r, &err);
+    if (status == 0) status = report_make(r, &err);
     if (status == 0 && !r->quiet) fprintf(stderr, "glidesim: wrote %s/index.html\n", r->shown);
     for (int k = 0; k < SC_COUNT; k++) {
         if (r->loaded[k]) gs_run_data_free(&r->runs[k]);

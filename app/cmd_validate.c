@@ -20,11 +20,12 @@ static const char *default_scene_dir(char *buf, size_t size)
     return buf;
 }
 
-static void on_progress(void *user, int done, int total, const char *what)
+static int on_progress(void *user, int done, int total, const char *what)
 {
     (void)what;
     (void)total;
     gs_progress_update((gs_progress *)user, done);
+    return 0; /* writes nothing, so a signal may simply end it */
 }
 
 int gs_cmd_validate(int argc, char **argv)

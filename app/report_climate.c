@@ -12,6 +12,7 @@
 
 #include "atomic_file.h"
 #include "cli_common.h"
+#include "interrupt.h"
 #include "json_read.h"
 #include "../sweep/sweep_results.h"
 #include "run_dir.h"
@@ -242,6 +243,7 @@ static int write_all(const char *out, const char *sweep_dir, const gs_json *cj, 
     static const char *const EXTS[3] = {"svg", "pdf", "png"};
     for (int i = 0; i < N_FIGS; i++) {
         if (FIGS[i].figure == GS_SWEEP_FIG_MONTHS && !has_months) continue;
+        if (gs_interrupted()) return -1; /* SIGINT/SIGTERM: stop before the next figure */
         gs_sweep_plot_desc d = {.figure = FIGS[i].figure, .dir = sweep_dir};
         for (int e = 0; e < 3; e++) {
             char path[1700];
@@ -273,6 +275,7 @@ int gs_report_climate(const char *sweep_dir, const char *out, int quiet)
         return 2;
     }
     int rc = 0;
+    gs_interrupt_install(); /* first: a signal from now on leaves nothing behind */
     gs_run_dir *rd = gs_run_dir_open(out, "report", &err);
     if (!rd) {
         rc = -1;
@@ -287,6 +290,10 @@ int gs_report_climate(const char *sweep_dir, const char *out, int quiet)
             rc = gs_run_dir_commit(rd, &err);
     }
     gs_json_free(&cj);
+    if (rc && gs_interrupted()) {
+        gs_interrupt_report(out, "the figures");
+        return gs_interrupt_exit_status();
+    }
     if (rc) {
         gs_cli_print_error(&err);
         return gs_cli_exit_status(&err);

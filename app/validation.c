@@ -44,8 +44,26 @@ static gs_val_stat stat_of(const seeds_acc *a)
 
 static void push(seeds_acc *a, double x) { a->x[a->n++] = x; }
 
+/* The caller's progress and where the validation is, for the runs' own
+ * progress callback (so that a stop request ends a run, not only the next). */
+typedef struct val_progress {
+    gs_val_progress_fn fn;
+    void *user;
+    int done, total;
+    const char *what;
+} val_progress;
+
+static int on_sim_progress(void *user, double t_s, double duration_s)
+{
+    (void)t_s;
+    (void)duration_s;
+    const val_progress *p = user;
+    return p->fn(p->user, p->done, p->total, p->what);
+}
+
 /* Loads scene_dir/name.yaml with sim.seed = seed, runs it, computes metrics. */
-static int run_one(const char *scene_dir, const char *name, int seed, gs_metrics *m, gs_record *rec, gs_error *err)
+static int run_one(const char *scene_dir, const char *name, int seed, gs_metrics *m, gs_record *rec, val_progress *vp,
+                   gs_error *err)
 {
     char path[1024], set[64];
     snprintf(path, sizeof path, "%s/%s.yaml", scene_dir, name);
@@ -57,7 +75,10 @@ static int run_one(const char *scene_dir, const char *name, int seed, gs_metrics
     int rc = -1;
     if (sim) {
         gs_record_init(rec);
-        rc = gs_sim_run(sim, rec, NULL, NULL, err);
+        vp->what = name;
+        rc = vp->fn && vp->fn(vp->user, vp->done, vp->total, name)
+                 ? gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "run interrupted")
+                 : gs_sim_run(sim, rec, vp->fn ? on_sim_progress : NULL, vp, err);
         if (!rc)
             gs_metrics_compute(rec, gs_sim_get_desc(sim), m);
         else
@@ -143,36 +164,32 @@ static void finish(gs_validation *v, const all_acc *a)
     }
 }
 
-/* Runs one seed of every paper scene into a; counts the runs in *done. */
-static int run_seed(const char *scene_dir, int s, all_acc *a, gs_val_progress_fn progress, void *user, int *done,
-                    int total, gs_error *err)
+/* Runs one seed of every paper scene into a; counts the runs in vp->done. */
+static int run_seed(const char *scene_dir, int s, all_acc *a, val_progress *vp, gs_error *err)
 {
     gs_metrics m;
     gs_record rec;
     char name[64];
-    if (progress) progress(user, *done, total, "longitudinal_A");
-    if (run_one(scene_dir, "longitudinal_A", s, &m, &rec, err)) return -1;
+    if (run_one(scene_dir, "longitudinal_A", s, &m, &rec, vp, err)) return -1;
     push(&a->lon_u, m.sg_speed_mean_m_s);
     push(&a->lon_slack, m.slack_fraction);
     gs_record_free(&rec);
-    ++*done;
+    vp->done++;
     for (int c = 0; c < GS_VAL_CONDITIONS; c++) {
         snprintf(name, sizeof name, "turning_%c", COND[c]);
-        if (progress) progress(user, *done, total, name);
-        if (run_one(scene_dir, name, s, &m, &rec, err)) return -1;
+        if (run_one(scene_dir, name, s, &m, &rec, vp, err)) return -1;
         add_turning(a, c, &m, &rec);
         gs_record_free(&rec);
-        ++*done;
+        vp->done++;
         snprintf(name, sizeof name, "heading_%c", COND[c]);
-        if (progress) progress(user, *done, total, name);
-        if (run_one(scene_dir, name, s, &m, &rec, err)) return -1;
+        if (run_one(scene_dir, name, s, &m, &rec, vp, err)) return -1;
         push(&a->sf_mae[c], m.sf_mae_rad / GS_DEG);
         push(&a->sg_mae[c], m.sg_mae_rad / GS_DEG);
         push(&a->mv[c], m.rudder_mv_rad / GS_DEG);
         push(&a->sf_set[c], m.sf_mae_settled_rad / GS_DEG);
         push(&a->sg_set[c], m.sg_mae_settled_rad / GS_DEG);
         gs_record_free(&rec);
-        ++*done;
+        vp->done++;
     }
     return 0;
 }
@@ -186,10 +203,11 @@ int gs_validation_run(gs_validation *v, const char *scene_dir, int seeds, gs_val
     all_acc *a = calloc(1, sizeof *a); /* ~50 KB of per-seed values */
     if (!a) return gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
     v->seeds = seeds;
-    int total = seeds * (1 + 2 * GS_VAL_CONDITIONS), done = 0, rc = 0;
-    for (int s = 1; s <= seeds && !rc; s++) rc = run_seed(scene_dir, s, a, progress, user, &done, total, err);
+    val_progress vp = {.fn = progress, .user = user, .total = seeds * (1 + 2 * GS_VAL_CONDITIONS)};
+    int rc = 0;
+    for (int s = 1; s <= seeds && !rc; s++) rc = run_seed(scene_dir, s, a, &vp, err);
     if (!rc) {
-        if (progress) progress(user, done, total, "done");
+        if (progress) progress(user, vp.done, vp.total, "done");
         finish(v, a);
     }
     free(a);

@@ -48,7 +48,10 @@ extern const gs_paper_turning GS_PAPER_TABLE6[GS_VAL_CONDITIONS][GS_VAL_PHASES];
 extern const double GS_PAPER_TABLE7[GS_VAL_CONDITIONS][3]; /* SF MAE, SG MAE, MV (deg) */
 extern const double GS_PAPER_LONGITUDINAL_U;               /* 0.161 m/s */
 
-typedef void (*gs_val_progress_fn)(void *user, int done, int total, const char *what);
+/* Progress: done of total runs, what runs now. Called before each run and
+ * during it (at the simulation's progress rate); a nonzero return stops the
+ * validation (a signal: see interrupt.h), which then fails. */
+typedef int (*gs_val_progress_fn)(void *user, int done, int total, const char *what);
 
 /* Runs scene_dir/{longitudinal_A, turning_A..D, heading_A..D}.yaml with seeds
  * 1..seeds. Returns 0 or -1 with err. */

@@ -21,4 +21,8 @@ if(TARGET gs_plot)
   gs_add_test(test_plot_report SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_report.c
               ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_fixture.c LIBS m NO_SANITIZE)
   add_dependencies(test_plot_report glidesim)
+  # SIGINT/SIGTERM to a real report process (not under ASan, for the same reason)
+  gs_add_test(test_report_signals SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_report_signals.c
+              ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c NO_SANITIZE)
+  add_dependencies(test_report_signals glidesim)
 endif()
