@@ -722,6 +722,9 @@ int gs_cmd_report(int argc, char **argv)
         fprintf(stderr, "glidesim: %s: no such folder of scenes (see --scenes)\n", r->scene_dir);
         status = 2;
     }
+    /* the lumped runs write umbilical.nc: the netcdf module is looked for
+     * before anything is simulated */
+    if (status == 0 && gs_run_umbilical_load("report")) status = 2;
     if (status == 0) status = report_make(r, &err);
     if (status == 0 && !r->quiet) fprintf(stderr, "glidesim: wrote %s/index.html\n", r->shown);
     for (int k = 0; k < SC_COUNT; k++) {

@@ -403,6 +403,9 @@ static int run_cases(scheduler *s)
     return 0;
 }
 
+/* The results.nc writer; NULL after a message naming the module to install. */
+static const gs_netcdf_api *netcdf_writer(void) { return gs_netcdf_api_open("sweep", "results.nc is written by"); }
+
 static int write_tables(const char *dir, const gs_sweep *sw, const gs_sweep_cases *c, const gs_sweep_outcomes *oc,
                         int quiet, gs_error *err)
 {
@@ -418,7 +421,7 @@ static int write_tables(const char *dir, const gs_sweep *sw, const gs_sweep_case
     rc = gs_sweep_write_text(path, csv, len, err);
     free(csv);
     if (rc) return -1;
-    const gs_netcdf_api *nc = gs_netcdf_api_open("sweep", "results.nc is written by");
+    const gs_netcdf_api *nc = netcdf_writer();
     if (!nc) return gs_error_set(err, GS_ERR_IO, dir, 0, NULL, "results.nc not written: the netcdf module is missing");
     if (gs_sweep_results_nc_write(dir, sw, c, oc, nc, err)) return -1;
     if (!quiet)
@@ -506,6 +509,7 @@ static int cmd_merge(const sweep_opts *o)
     gs_sweep_cases c;
     int rc = load_and_expand(path, &sw, &c, 0);
     if (rc) return rc;
+    if (!netcdf_writer()) rc = 2;
     gs_error err;
     memset(&err, 0, sizeof err);
     /* the folder's case list must be the one its sweep file expands to */
@@ -513,7 +517,7 @@ static int cmd_merge(const sweep_opts *o)
     char *csv = gs_sweep_cases_csv(&c, &len);
     snprintf(path, sizeof path, "%s/cases.csv", dir);
     char *old = gs_sweep_read_text(path, &old_len);
-    if (!old || old_len != len || memcmp(old, csv, len)) {
+    if (!rc && (!old || old_len != len || memcmp(old, csv, len))) {
         fprintf(stderr, "glidesim: %s: %s\n", path,
                 old ? "differs from what the folder's sweep.yaml expands to (edited by hand?)" : "cannot be read");
         rc = 2;
@@ -541,6 +545,14 @@ static int cmd_run(const sweep_opts *o)
         gs_sweep_cases_free(&c);
         gs_sweep_free(&sw);
         return 0;
+    }
+    /* results.nc (and a case's umbilical.nc) need the netcdf module: found
+     * missing now, not after hours of cases; loaded here, the case
+     * processes inherit it */
+    if (!netcdf_writer()) {
+        gs_sweep_cases_free(&c);
+        gs_sweep_free(&sw);
+        return 2;
     }
     char dir[1024];
     if (o->out_dir)

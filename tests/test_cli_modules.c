@@ -8,7 +8,8 @@
  * render/plot/golden/report then stop with exit 2 naming the module to
  * install, writing nothing; with no module at all a spring run still gives
  * the same timeseries.csv and summary.json, and a run asked for
- * umbilical.nc stops before simulating; a module that does not load names the
+ * umbilical.nc stops before simulating, as do sweep, sweep merge and report
+ * without the netcdf module; a module that does not load names the
  * Debian packages; GLIDESIM_MODULE_DIR overrides where modules are looked for. */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
@@ -251,6 +252,67 @@ static void test_run_without_modules(void **state)
     free(real);
 }
 
+/* A folder holding only a copy of the module NAME ("plot"); path in dir. */
+static void module_only_dir(const char *real, const char *name, char *dir, size_t size)
+{
+    char tag[64];
+    snprintf(tag, sizeof tag, "modules_%s_only", name);
+    cli_fresh_dir(tag, dir, size);
+    char src[1100], dst[1100];
+    snprintf(src, sizeof src, "%s", real);
+    *strrchr(src, '/') = '\0';
+    snprintf(src + strlen(src), sizeof src - strlen(src), "/glidesim-%s.so", name);
+    snprintf(dst, sizeof dst, "%s/glidesim-%s.so", dir, name);
+    copy_file(src, dst);
+}
+
+static void expect_needs_netcdf(const char *what, const char *const *args, const char *must_not_exist)
+{
+    cli_result r = cli_run(NULL, args);
+    cli_expect_status(&r, 2);
+    if (!strstr(r.err, "glidesim-netcdf.so") || !strstr(r.err, "not installed"))
+        fail_msg("%s without the netcdf module: %s", what, r.err);
+    cli_result_free(&r);
+    if (cli_path_exists(must_not_exist)) fail_msg("%s without the netcdf module wrote %s", what, must_not_exist);
+}
+
+/* sweep, sweep merge and report need the netcdf module (results.nc, the
+ * lumped runs' umbilical.nc): without it they stop before simulating or
+ * writing anything, naming the module. */
+static void test_sweep_and_report_need_netcdf(void **state)
+{
+    (void)state;
+    char *real = strdup(getenv("GLIDESIM"));
+    char done[1024], path[1200];
+    cli_fresh_dir("modules_sweep_done", done, sizeof done);
+    const char *full[] = {"sweep", "tests/data/sweep_tiny.yaml", "-o", done, "-q", NULL};
+    cli_result r = cli_run(NULL, full);
+    cli_expect_status(&r, 0);
+    cli_result_free(&r);
+    snprintf(path, sizeof path, "%s/results.csv", done);
+    assert_int_equal(unlink(path), 0);
+
+    char bare[1100], out[1024], plot_only[1024];
+    bare_copy(bare, sizeof bare);
+    module_only_dir(real, "plot", plot_only, sizeof plot_only);
+    setenv("GLIDESIM", bare, 1);
+    cli_fresh_dir("modules_sweep_none", out, sizeof out);
+    rmdir(out);
+    const char *sweep[] = {"sweep", "tests/data/sweep_tiny.yaml", "-o", out, "-q", NULL};
+    expect_needs_netcdf("sweep", sweep, out);
+    const char *merge[] = {"sweep", "merge", done, "-q", NULL};
+    expect_needs_netcdf("sweep merge", merge, path);
+
+    setenv("GLIDESIM_MODULE_DIR", plot_only, 1);
+    cli_fresh_dir("modules_report_none", out, sizeof out);
+    rmdir(out);
+    const char *report[] = {"report", "-o", out, "--seeds", "1", "-q", NULL};
+    expect_needs_netcdf("report", report, out);
+    unsetenv("GLIDESIM_MODULE_DIR");
+    setenv("GLIDESIM", real, 1);
+    free(real);
+}
+
 /* GLIDESIM_MODULE_DIR: a folder with the real modules makes the bare copy
  * render; one whose module is not a library gives the load error with the
  * Debian packages to install. */
@@ -295,6 +357,7 @@ int main(void)
         cmocka_unit_test(test_light_commands_map_no_renderer),
         cmocka_unit_test(test_render_and_plot_map_theirs),
         cmocka_unit_test(test_run_without_modules),
+        cmocka_unit_test(test_sweep_and_report_need_netcdf),
         cmocka_unit_test(test_module_dir_override),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -26,6 +26,7 @@
 
 #define TINY   "tests/data/sweep_tiny.yaml"
 #define N_TINY 8
+#define BASE   "base: " GLIDESIM_SOURCE_DIR "/scenes/sweeps/base_B_straight.yaml\n"
 
 static char *read_in(const char *dir, const char *name)
 {
@@ -148,6 +149,16 @@ static double mtime_of(const char *path)
     return (double)st.st_mtim.tv_sec + 1e-9 * (double)st.st_mtim.tv_nsec;
 }
 
+static void case_json_mtimes(const char *dir, double *mtimes, int n)
+{
+    for (int i = 0; i < n; i++) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/cases/%04d/case.json", dir, i);
+        mtimes[i] = mtime_of(path);
+        assert_true(mtimes[i] >= 0);
+    }
+}
+
 static int finished_cases(const char *dir, double *mtimes)
 {
     int n = 0;
@@ -265,10 +276,76 @@ static void test_failing_case_recorded(void **state)
     assert_true(cli_path_exists(path));
     /* the failed case's status and message in results.nc too */
     assert_int_equal(sweep_nc_check(dir), 3);
+
+    /* run again: the failed case is kept like a finished one; with
+     * --retry-failed it alone runs again (and fails the same way) */
+    double before[3], after[3];
+    case_json_mtimes(dir, before, 3);
+    sleep_ms(20);
+    r = cli_run(NULL, args);
+    cli_expect_status(&r, 1);
+    assert_non_null(strstr(r.err, "0 to run"));
+    cli_result_free(&r);
+    case_json_mtimes(dir, after, 3);
+    for (int i = 0; i < 3; i++) assert_true(after[i] == before[i]);
+    const char *retry[] = {"sweep", "tests/data/sweep_diverges.yaml", "-o", dir, "-j", "2", "--retry-failed", NULL};
+    r = cli_run(NULL, retry);
+    cli_expect_status(&r, 1);
+    assert_non_null(strstr(r.err, "2 already finished, 1 to run"));
+    assert_non_null(strstr(r.err, "case 0001 failed"));
+    cli_result_free(&r);
+    case_json_mtimes(dir, after, 3);
+    assert_true(after[0] == before[0] && after[2] == before[2]);
+    assert_true(after[1] > before[1]);
+    char *again = read_in(dir, "results.csv");
+    assert_string_equal(again, res);
+    free(again);
     free(res);
 }
 
-#define BASE "base: " GLIDESIM_SOURCE_DIR "/scenes/sweeps/base_B_straight.yaml\n"
+/* climate.json comes only from a scatter sweep with no other axis: with
+ * an axis beside the bins the weights no longer describe the cases. */
+static void test_climate_only_for_pure_scatter(void **state)
+{
+    (void)state;
+    static const char *const FILES[2] = {
+        BASE "set:\n  sim.duration_s: 2\nscatter:\n  period_key: sea.peak_frequency_rad_s\n  bins:\n"
+             "    - {hs_m: [0.5, 1.0], period_s: [6, 8], weight: 0.25}\n"
+             "    - {hs_m: [1.0, 1.5], period_s: [6, 8], weight: 0.75}\n",
+        BASE "set:\n  sim.duration_s: 2\naxes:\n  - key: control.rudder_deg\n    values: [0, 10]\nscatter:\n  "
+             "period_key: sea.peak_frequency_rad_s\n  bins:\n"
+             "    - {hs_m: [0.5, 1.0], period_s: [6, 8], weight: 0.25}\n"
+             "    - {hs_m: [1.0, 1.5], period_s: [6, 8], weight: 0.75}\n",
+    };
+    char dir[900];
+    cli_fresh_dir("sweep_climate", dir, sizeof dir);
+    for (int i = 0; i < 2; i++) {
+        char file[1100], out[1000], path[1300];
+        snprintf(file, sizeof file, "%s/scatter%d.yaml", dir, i);
+        snprintf(out, sizeof out, "%s/out%d", dir, i);
+        FILE *f = fopen(file, "w");
+        assert_non_null(f);
+        fputs(FILES[i], f);
+        fclose(f);
+        const char *args[] = {"sweep", file, "-o", out, "-j", "2", NULL};
+        cli_result r = cli_run(NULL, args);
+        cli_expect_status(&r, 0);
+        /* the weighted table is printed only with climate.json */
+        assert_int_equal(strstr(r.out, "expected SG speed") != NULL, i == 0);
+        cli_result_free(&r);
+        char *res = read_in(out, "results.csv");
+        assert_non_null(strstr(res, ",weight,"));
+        free(res);
+        snprintf(path, sizeof path, "%s/climate.json", out);
+        assert_int_equal(cli_path_exists(path), i == 0);
+        if (i == 0) {
+            char *cj = read_in(out, "climate.json");
+            assert_non_null(strstr(cj, "\"expected_sg_speed_m_s\": "));
+            assert_non_null(strstr(cj, "\"weight_covered\": 1,"));
+            free(cj);
+        }
+    }
+}
 
 static void test_bad_sweep_files(void **state)
 {
@@ -308,9 +385,13 @@ static void test_bad_sweep_files(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_jobs_and_shards_identical), cmocka_unit_test(test_results_nc_reads_back),
-        cmocka_unit_test(test_sigint_then_resume),        cmocka_unit_test(test_sigkill_then_resume),
-        cmocka_unit_test(test_failing_case_recorded),     cmocka_unit_test(test_bad_sweep_files),
+        cmocka_unit_test(test_jobs_and_shards_identical),
+        cmocka_unit_test(test_results_nc_reads_back),
+        cmocka_unit_test(test_sigint_then_resume),
+        cmocka_unit_test(test_sigkill_then_resume),
+        cmocka_unit_test(test_failing_case_recorded),
+        cmocka_unit_test(test_bad_sweep_files),
+        cmocka_unit_test(test_climate_only_for_pure_scatter),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
