@@ -30,7 +30,33 @@
 #define MAX_SEGMENTS    400
 #define IMPLICIT_STEP_S 0.005 /* target sub-step of the implicit scheme */
 #define NEWTON_TOL      1e-3  /* node movement of a last Newton update, per segment length */
-#define WATER_UPDATE_S  0.05  /* the water's velocity at the nodes is refreshed at this period */
+#define SHARE_SLOTS     2     /* sub-steps per advance that share work (step_implicit) */
+#define WATER_UPDATE_S  0.1   /* the water's velocity at the nodes is refreshed at this period */
+
+/* An end segment's force on its interior node, T q, and its Jacobian block
+ * h C + h^2 K as the last Newton iteration linearised it. */
+typedef struct endlin {
+    double tq[3], blk[9];
+} endlin;
+
+/* See lumped.slot. */
+typedef struct share_slot {
+    /* the explicit parts (forces, mass matrices) at the sub-step's start,
+     * for the start state (r0, v0, ends ea0/eb0) at time t with step h */
+    int expl_ok;
+    double t, h, ea0[3], eb0[3];
+    double *f, *mass, *r0, *v0;
+    /* the last full Newton iteration's factorisation (for chord steps): the
+     * pivots' inverses, multipliers, off-diagonal blocks, taut set and end
+     * blocks; valid with expl_ok, whose mass matrices it holds */
+    int fac_ok;
+    double *dinv, *w, *off;
+    char *taut;
+    endlin lin[2];
+    /* the last solution (Newton's starting guess) */
+    int warm_ok;
+    double *v;
+} share_slot;
 
 typedef struct cable_state {
     double *r, *v; /* [M][3] interior nodes (node i + 1), NED */
@@ -62,6 +88,11 @@ typedef struct lumped {
     double wt_a, wt_b;
     double *uw_a, *uw_b, *aw_a, *aw_b; /* [M][3] */
     int water_valid;
+    /* What the advances of one body step share, per sub-step index k <
+     * SHARE_SLOTS (step_implicit): every advance starts from the committed
+     * state with the same h, so sub-step k of each ends at the same time
+     * with ends a little apart. Valid until forget_step. */
+    share_slot slot[SHARE_SLOTS];
     /* scratch for one cable step */
     double *f, *mass, *diag, *off, *rhs, *x, *seg_k, *seg_c, *tens, *vpred, *rpred;
 } lumped;
@@ -158,6 +189,13 @@ static int substeps_for(const lumped *L, double dt)
     return k < 1 ? 1 : k;
 }
 
+/* Drops what the advances of one body step share (explicit_at_start,
+ * step_implicit): the committed state or the water changed. */
+static void forget_step(lumped *L)
+{
+    for (int k = 0; k < SHARE_SLOTS; k++) L->slot[k].expl_ok = L->slot[k].fac_ok = L->slot[k].warm_ok = 0;
+}
+
 /* --- forces --------------------------------------------------------------- */
 
 /* Segment j (0-based, joining node j and j + 1) of a chain whose node
@@ -202,11 +240,12 @@ static double segment_mode(const lumped *L, const chain *c, int j, double q[3], 
     if (!taut) t = 0.0;
     if (k) {
         double a = taut ? L->ea / L->l0 : 0.0, b = taut && te > 0.0 ? te * inv : 0.0, e = taut ? L->ba / L->l0 : 0.0;
+        /* symmetric: the upper triangle, mirrored (q[x] q[y] = q[y] q[x] exactly) */
         for (int x = 0; x < 3; x++)
-            for (int y = 0; y < 3; y++) {
+            for (int y = x; y < 3; y++) {
                 double qq = q[x] * q[y];
-                k[3 * x + y] = a * qq + b * ((x == y) - qq);
-                cd[3 * x + y] = e * qq;
+                k[3 * x + y] = k[3 * y + x] = a * qq + b * ((x == y) - qq);
+                cd[3 * x + y] = cd[3 * y + x] = e * qq;
             }
     }
     return t;
@@ -242,9 +281,9 @@ static void water_at(const lumped *L, int i, double t, double u[3], double a[3])
  * start, D(v') = D(v) - C (v' - v), C = dn |v_p| (I - q q^T) + dt |v_q| q q^T,
  * folded into the mass as M + h C: a light node's drag is then stable at any
  * step (explicit drag is not once h C / m > 2). */
-static void explicit_forces(lumped *L, const chain *c, double t, double h)
+static void node_explicit(lumped *L, const chain *c, int i, double t, double h)
 {
-    for (int i = 0; i < L->m; i++) {
+    {
         double q[3], uw[3], aw[3];
         node_tangent(L, c, i + 1, q);
         water_at(L, i, t, uw, aw);
@@ -267,6 +306,11 @@ static void explicit_forces(lumped *L, const chain *c, double t, double h)
         }
         f[2] += L->node_wet_n;
     }
+}
+
+static void explicit_forces(lumped *L, const chain *c, double t, double h)
+{
+    for (int i = 0; i < L->m; i++) node_explicit(L, c, i, t, h);
     if (L->ei > 0.0) {
         /* discrete bending energy sum EI / l0 (1 - t_{j-1} . t_j) at node j */
         for (int j = 1; j <= L->m; j++) {
@@ -293,9 +337,44 @@ static void explicit_forces(lumped *L, const chain *c, double t, double h)
     }
 }
 
+/* The explicit forces and mass matrices at a sub-step's start (the nodes,
+ * and the ends, where they were then) into L->f and L->mass. Sub-step 0 of
+ * every advance in a body step starts from the very same state (the
+ * committed one) at the same time with the same h; its explicit parts are
+ * computed once and kept, and so are (step_implicit) its factorisation and
+ * solution. Later sub-steps start from states that differ a little between
+ * the advances: they keep a solution only, as Newton's starting guess; their
+ * explicit parts are shared only with a bit-equal start state. Returns the
+ * slot of sub-step k, or NULL. */
+static share_slot *explicit_at_start(lumped *L, const chain *c, double t, double h, int k)
+{
+    size_t m3 = 3 * (size_t)L->m;
+    share_slot *sl = k < SHARE_SLOTS ? &L->slot[k] : NULL;
+    if (sl && sl->expl_ok && sl->t == t && sl->h == h && !memcmp(c->v, sl->v0, m3 * sizeof(double)) &&
+        !memcmp(c->r, sl->r0, m3 * sizeof(double)) && !memcmp(c->ea, sl->ea0, sizeof sl->ea0) &&
+        !memcmp(c->eb, sl->eb0, sizeof sl->eb0)) {
+        memcpy(L->f, sl->f, m3 * sizeof(double));
+        memcpy(L->mass, sl->mass, 3 * m3 * sizeof(double));
+        return sl;
+    }
+    explicit_forces(L, c, t, h);
+    if (!sl) return NULL;
+    memcpy(sl->f, L->f, m3 * sizeof(double));
+    memcpy(sl->mass, L->mass, 3 * m3 * sizeof(double));
+    memcpy(sl->r0, c->r, m3 * sizeof(double));
+    memcpy(sl->v0, c->v, m3 * sizeof(double));
+    memcpy(sl->ea0, c->ea, sizeof sl->ea0);
+    memcpy(sl->eb0, c->eb, sizeof sl->eb0);
+    sl->expl_ok = 1;
+    sl->fac_ok = 0; /* its mass matrices are gone */
+    sl->t = t;
+    sl->h = h;
+    return sl;
+}
+
 /* --- small 3x3 algebra ---------------------------------------------------- */
 
-static void inv3(const double *a, double *o)
+static inline void inv3(const double *restrict a, double *restrict o)
 {
     double c0 = a[4] * a[8] - a[5] * a[7], c1 = a[5] * a[6] - a[3] * a[8], c2 = a[3] * a[7] - a[4] * a[6];
     double det = a[0] * c0 + a[1] * c1 + a[2] * c2, id = 1.0 / det;
@@ -310,49 +389,77 @@ static void inv3(const double *a, double *o)
     o[8] = (a[0] * a[4] - a[1] * a[3]) * id;
 }
 
-static void mul33(const double *a, const double *b, double *o)
+/* Unrolled (the block solve's inner work); the same sums in the same
+ * order as the plain loops, hence the same bits. */
+static inline void mul33(const double *restrict a, const double *restrict b, double *restrict o)
 {
-    for (int x = 0; x < 3; x++)
-        for (int y = 0; y < 3; y++) o[3 * x + y] = a[3 * x] * b[y] + a[3 * x + 1] * b[3 + y] + a[3 * x + 2] * b[6 + y];
+#define ROW(x)                                                                                                         \
+    o[3 * x] = a[3 * x] * b[0] + a[3 * x + 1] * b[3] + a[3 * x + 2] * b[6];                                            \
+    o[3 * x + 1] = a[3 * x] * b[1] + a[3 * x + 1] * b[4] + a[3 * x + 2] * b[7];                                        \
+    o[3 * x + 2] = a[3 * x] * b[2] + a[3 * x + 1] * b[5] + a[3 * x + 2] * b[8]
+    ROW(0);
+    ROW(1);
+    ROW(2);
+#undef ROW
 }
 
-static void mulv(const double *a, const double *v, double *o)
+static inline void mulv(const double *restrict a, const double *restrict v, double *restrict o)
 {
-    for (int x = 0; x < 3; x++) o[x] = a[3 * x] * v[0] + a[3 * x + 1] * v[1] + a[3 * x + 2] * v[2];
+    o[0] = a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
+    o[1] = a[3] * v[0] + a[4] * v[1] + a[5] * v[2];
+    o[2] = a[6] * v[0] + a[7] * v[1] + a[8] * v[2];
 }
 
-/* Solves the symmetric block-tridiagonal system (diag[i], off[i] joining i
- * and i + 1) for x; destroys diag and rhs (block Thomas algorithm). */
-static void block_tridiag_solve(int m, double *diag, const double *off, double *rhs, double *x)
+/* The backward sweep of the block Thomas algorithm: x from the eliminated
+ * rhs, the pivots' inverses dinv and the off-diagonal blocks. */
+static void back_substitute(int m, const double *dinv, const double *off, const double *rhs, double *x)
 {
-    double inv[9], w[9], tmp[3];
-    for (int i = 1; i < m; i++) {
-        inv3(diag + 9 * (i - 1), inv);
-        mul33(off + 9 * (i - 1), inv, w); /* O D^-1 (O symmetric) */
-        double wo[9];
-        mul33(w, off + 9 * (i - 1), wo);
-        for (int a = 0; a < 9; a++) diag[9 * i + a] -= wo[a];
-        mulv(w, rhs + 3 * (i - 1), tmp);
-        for (int a = 0; a < 3; a++) rhs[3 * i + a] -= tmp[a];
-    }
+    double tmp[3];
     for (int i = m - 1; i >= 0; i--) {
         double b[3] = {rhs[3 * i], rhs[3 * i + 1], rhs[3 * i + 2]};
         if (i < m - 1) {
             mulv(off + 9 * i, x + 3 * (i + 1), tmp);
             for (int a = 0; a < 3; a++) b[a] -= tmp[a];
         }
-        inv3(diag + 9 * i, inv);
-        mulv(inv, b, x + 3 * i);
+        mulv(dinv + 9 * i, b, x + 3 * i);
     }
 }
 
-/* --- one cable step ------------------------------------------------------- */
+/* Solves the symmetric block-tridiagonal system (diag[i], off[i] joining i
+ * and i + 1) for x; destroys diag (left holding the pivots' inverses, each
+ * computed once and used by both sweeps) and rhs (block Thomas algorithm). */
+static void block_tridiag_solve(int m, double *diag, const double *off, double *rhs, double *x, double *wsave)
+{
+    double inv[9], wbuf[9], wo[9], tmp[3];
+    for (int i = 0; i < m; i++) {
+        if (i >= 1) {
+            const double *o = off + 9 * (i - 1), *dinv = diag + 9 * (i - 1);
+            double *w = wsave ? wsave + 9 * i : wbuf;
+            mul33(o, dinv, w); /* O D^-1 (O symmetric) */
+            mul33(w, o, wo);
+            for (int a = 0; a < 9; a++) diag[9 * i + a] -= wo[a];
+            mulv(w, rhs + 3 * (i - 1), tmp);
+            for (int a = 0; a < 3; a++) rhs[3 * i + a] -= tmp[a];
+        }
+        inv3(diag + 9 * i, inv);
+        memcpy(diag + 9 * i, inv, sizeof inv);
+    }
+    back_substitute(m, diag, off, rhs, x);
+}
 
-/* An end segment's force on its interior node, T q, and its Jacobian block
- * h C + h^2 K as the last Newton iteration linearised it. */
-typedef struct endlin {
-    double tq[3], blk[9];
-} endlin;
+/* The same solve with a factorisation kept from block_tridiag_solve: dinv
+ * the pivots' inverses, w the multipliers, off the off-diagonal blocks. */
+static void block_tridiag_resolve(int m, const double *dinv, const double *w, const double *off, double *rhs, double *x)
+{
+    double tmp[3];
+    for (int i = 1; i < m; i++) {
+        mulv(w + 9 * i, rhs + 3 * (i - 1), tmp);
+        for (int a = 0; a < 3; a++) rhs[3 * i + a] -= tmp[a];
+    }
+    back_substitute(m, dinv, off, rhs, x);
+}
+
+/* --- one cable step ------------------------------------------------------- */
 
 /* Tells an observer what the implicit sub-step from velocities v to vn did
  * (before r takes the step). The step solved, exactly up to rounding,
@@ -390,57 +497,93 @@ static void report_substep(const lumped *L, const gs_umbilical_observer *obs, do
     obs->substep(obs->user, &o);
 }
 
-/* Implicit step of h: ends move to ea1/eb1 with velocities eva/evb. */
-static void step_implicit(lumped *L, cable_state *s, double t, double h, const double *ea1, const double *eb1,
-                          const double *eva, const double *evb, const gs_umbilical_observer *obs)
+/* Implicit step of h: ends move from ea0/eb0 to ea1/eb1 with velocities
+ * eva/evb (the explicit parts see the start, the implicit the end); k is
+ * the sub-step's index in its advance (every advance of a body step starts
+ * from the committed state with the same h, so sub-step k of each ends at
+ * the same time, only the ends differ a little).
+ *
+ * Work shared between the advances of one body step (docs/model.md 7b):
+ * Newton starts from the last solution of the same sub-step index (a stage
+ * copy's, which ends within O(dt^2) of this one's ends) instead of from the
+ * start velocities; and sub-step 0, whose start state, h and hence mass
+ * matrix are the same in every advance, takes its first iteration with the
+ * Jacobian factorised by the last full iteration of a sub-step 0 (a chord
+ * step), when the taut set is still the one factorised. Convergence is
+ * judged as for a full iteration; what does not converge goes on with full
+ * iterations. */
+static void step_implicit(lumped *L, cable_state *s, double t, double h, const double *ea0, const double *eb0,
+                          const double *ea1, const double *eb1, const double *eva, const double *evb, int k,
+                          const gs_umbilical_observer *obs)
 {
     int m = L->m, nseg = L->n;
+    size_t n3 = 3 * (size_t)m;
     double *r = s->r, *v = s->v, *vn = L->vpred, *rn = L->rpred;
-    chain c0 = {r, v, ea1, eva, eb1, evb};
-    explicit_forces(L, &c0, t, h); /* explicit parts at the step's start */
-    memcpy(vn, v, 3 * (size_t)m * sizeof *vn);
+    chain c0 = {r, v, ea0, eva, eb0, evb};
+    share_slot *sl = explicit_at_start(L, &c0, t, h, k); /* explicit parts at the step's start */
+    memcpy(vn, sl && sl->warm_ok ? sl->v : v, n3 * sizeof *vn);
+    int chord = sl && sl->fac_ok;
     /* which segments are taut in the linearisation, after the solve, and
      * held taut (bilateral) once Newton has cycled */
     char *taut = (char *)L->tens, *taut_new = taut + nseg, *held = taut_new + nseg;
     memset(held, 0, (size_t)nseg);
     endlin lin[2];
-    for (int a = 0; a < 3 * m; a++) rn[a] = r[a] + h * vn[a];
+    for (size_t a = 0; a < n3; a++) rn[a] = r[a] + h * vn[a];
     for (int it = 0; it < 12; it++) {
         chain c = {rn, vn, ea1, eva, eb1, evb};
+        int use_chord = it == 0 && chord;
+    assemble:
         /* residual R = M (vn - v) - h (F_explicit + F_axial(rn, vn)); A = M + h C + h^2 K */
         for (int i = 0; i < m; i++) {
             const double *mm = L->mass + 9 * i;
             double dv[3] = {vn[3 * i] - v[3 * i], vn[3 * i + 1] - v[3 * i + 1], vn[3 * i + 2] - v[3 * i + 2]}, md[3];
             mulv(mm, dv, md);
             for (int x = 0; x < 3; x++) L->rhs[3 * i + x] = -(md[x] - h * L->f[3 * i + x]);
-            memcpy(L->diag + 9 * i, mm, 9 * sizeof(double));
+            if (!use_chord) memcpy(L->diag + 9 * i, mm, 9 * sizeof(double));
         }
         for (int j = 0; j < nseg; j++) {
-            double q[3], *k = L->seg_k, *cd = L->seg_c;
-            double t_j = segment_mode(L, &c, j, q, k, cd, held[j]);
+            double q[3], *kk = use_chord ? NULL : L->seg_k, *cd = L->seg_c;
+            double t_j = segment_mode(L, &c, j, q, kk, cd, held[j]);
             taut[j] = held[j] || t_j > 0.0;
-            double blk[9];
-            for (int a = 0; a < 9; a++) blk[a] = h * cd[a] + h * h * k[a];
-            if (obs && (j == 0 || j == nseg - 1)) { /* the end segments' linearisation, for the report */
-                endlin *e = &lin[j == 0 ? 0 : 1];
-                for (int x = 0; x < 3; x++) e->tq[x] = t_j * q[x];
-                memcpy(e->blk, blk, sizeof blk);
-            }
+            if (j == 0 || j == nseg - 1)
+                for (int x = 0; x < 3; x++) lin[j == 0 ? 0 : 1].tq[x] = t_j * q[x];
             /* force T q on node j (interior index j - 1), -T q on node j + 1 */
-            if (j >= 1) {
+            if (j >= 1)
                 for (int x = 0; x < 3; x++) L->rhs[3 * (j - 1) + x] += h * t_j * q[x];
-                for (int a = 0; a < 9; a++) L->diag[9 * (j - 1) + a] += blk[a];
-            }
-            if (j + 1 <= m) {
+            if (j + 1 <= m)
                 for (int x = 0; x < 3; x++) L->rhs[3 * j + x] -= h * t_j * q[x];
+            if (use_chord) continue;
+            double blk[9];
+            for (int a = 0; a < 9; a++) blk[a] = h * cd[a] + h * h * kk[a];
+            if (j == 0 || j == nseg - 1) memcpy(lin[j == 0 ? 0 : 1].blk, blk, sizeof blk);
+            if (j >= 1)
+                for (int a = 0; a < 9; a++) L->diag[9 * (j - 1) + a] += blk[a];
+            if (j + 1 <= m)
                 for (int a = 0; a < 9; a++) L->diag[9 * j + a] += blk[a];
-            }
             if (j >= 1 && j + 1 <= m)
                 for (int a = 0; a < 9; a++) L->off[9 * (j - 1) + a] = -blk[a];
         }
-        if (m > 0) block_tridiag_solve(m, L->diag, L->off, L->rhs, L->x);
+        if (use_chord) {
+            /* the kept Jacobian is that of its own taut set only */
+            if (memcmp(taut, sl->taut, (size_t)nseg) != 0) {
+                use_chord = 0;
+                goto assemble;
+            }
+            for (int e = 0; e < 2; e++) memcpy(lin[e].blk, sl->lin[e].blk, sizeof lin[e].blk);
+            if (m > 0) block_tridiag_resolve(m, sl->dinv, sl->w, sl->off, L->rhs, L->x);
+        } else if (m > 0) {
+            /* the factorisation serves the other advances' same sub-step */
+            block_tridiag_solve(m, L->diag, L->off, L->rhs, L->x, sl ? sl->w : NULL);
+            if (sl) {
+                memcpy(sl->dinv, L->diag, 9 * (size_t)m * sizeof(double));
+                memcpy(sl->off, L->off, 9 * (size_t)m * sizeof(double));
+                memcpy(sl->taut, taut, (size_t)nseg);
+                memcpy(sl->lin, lin, sizeof sl->lin);
+                sl->fac_ok = 1;
+            }
+        }
         double dmax = 0.0, vmax = 0.0;
-        for (int a = 0; a < 3 * m; a++) {
+        for (size_t a = 0; a < n3; a++) {
             vn[a] += L->x[a];
             rn[a] = r[a] + h * vn[a];
             dmax = fmax(dmax, fabs(L->x[a]));
@@ -464,8 +607,12 @@ static void step_implicit(lumped *L, cable_state *s, double t, double h, const d
         if (it >= 2)
             for (int j = 0; j < nseg; j++) held[j] |= taut[j];
     }
+    if (sl) {
+        memcpy(sl->v, vn, n3 * sizeof *vn);
+        sl->warm_ok = 1;
+    }
     if (obs && m > 0) report_substep(L, obs, t + h, h, v, vn, lin);
-    for (int a = 0; a < 3 * m; a++) {
+    for (size_t a = 0; a < n3; a++) {
         v[a] = vn[a];
         r[a] += h * vn[a];
     }
@@ -515,6 +662,11 @@ static void advance(lumped *L, cable_state *s, double t, double tau, const doubl
 {
     if (tau <= 0.0 || nsub < 1) return;
     double h = tau / nsub;
+    /* a stage's tau / nsub is the body step's sub-step but for the last bits:
+     * the exact same h lets every advance of the step share its first
+     * sub-step's explicit parts (explicit_at_start) */
+    double hb = L->dt > 0.0 ? L->dt / substeps_for(L, L->dt) : h;
+    if (fabs(h - hb) <= 1e-9 * hb) h = hb;
     double eva[3], evb[3];
     for (int x = 0; x < 3; x++) {
         eva[x] = (a1[x] - a0[x]) / tau;
@@ -532,7 +684,7 @@ static void advance(lumped *L, cable_state *s, double t, double tau, const doubl
         if (L->scheme == GS_CABLE_EXPLICIT)
             step_explicit(L, s, t + k * h, h, ea0, eb0, ea1, eb1, eva, evb);
         else
-            step_implicit(L, s, t + k * h, h, ea1, eb1, eva, evb, obs);
+            step_implicit(L, s, t + k * h, h, ea0, eb0, ea1, eb1, eva, evb, k, obs);
     }
 }
 
@@ -623,6 +775,7 @@ static void lumped_begin_step(gs_umbilical *u, double t, double dt, const gs_bod
     body_pos(sf, L->a0);
     body_pos(sg, L->b0);
     water_refresh(L, t, dt);
+    forget_step(L); /* a new start state (and maybe new water) */
 }
 
 static void lumped_stage(gs_umbilical *u, double t, const gs_body_state *sf, const gs_body_state *sg,
@@ -659,6 +812,7 @@ static int lumped_end_step(gs_umbilical *u, const gs_body_state *sf, const gs_bo
     const gs_umbilical_observer *obs = u->observer && u->observer->substep ? u->observer : NULL;
     advance(L, &L->c, L->t_c, L->dt, L->a0, L->b0, a1, b1, substeps_for(L, L->dt), obs);
     L->t_c = L->t0 + L->dt;
+    forget_step(L);
     for (int a = 0; a < 3 * L->m; a++)
         if (!isfinite(L->c.r[a]) || !isfinite(L->c.v[a]) || fabs(L->c.v[a]) > 1e3)
             return gs_error_set(err, GS_ERR_DIVERGED, NULL, 0, "umbilical",
@@ -752,8 +906,9 @@ int gs_umbilical_lumped_make(gs_umbilical *u, const gs_umbilical_env *env, gs_er
     L->current = env ? env->current : NULL;
     size_t m = (size_t)(L->m > 0 ? L->m : 1);
     /* one block: r, v (committed), r, v (scratch), 4 water arrays, f, rhs, x,
-     * vpred, rpred (3m each), mass, diag, off (9m each), seg_k, seg_c (9) */
-    size_t total = 15 * 3 * m + 3 * 9 * m + 18;
+     * vpred, rpred (3m each), taut flags, mass, diag, off (9m each), seg_k,
+     * seg_c (9), and the share slots */
+    size_t total = 15 * 3 * m + 3 * 9 * m + 18 + SHARE_SLOTS * (4 * 3 * m + 4 * 9 * m + (size_t)p->segments / 8 + 1);
     double *blk = calloc(total, sizeof *blk);
     if (!blk) {
         free(L);
@@ -784,6 +939,19 @@ int gs_umbilical_lumped_make(gs_umbilical *u, const gs_umbilical_env *env, gs_er
     TAKE(L->off, 9 * m);
     TAKE(L->seg_k, 9);
     TAKE(L->seg_c, 9);
+    for (int k = 0; k < SHARE_SLOTS; k++) {
+        share_slot *sl = &L->slot[k];
+        TAKE(sl->f, 3 * m);
+        TAKE(sl->r0, 3 * m);
+        TAKE(sl->v0, 3 * m);
+        TAKE(sl->v, 3 * m);
+        TAKE(sl->mass, 9 * m);
+        TAKE(sl->dinv, 9 * m);
+        TAKE(sl->w, 9 * m);
+        TAKE(sl->off, 9 * m);
+        sl->taut = (char *)q; /* segments chars */
+        q += (size_t)p->segments / 8 + 1;
+    }
 #undef TAKE
     u->data = L;
     u->ops = &lumped_ops;
@@ -813,6 +981,7 @@ double gs_umbilical_lumped_hang(gs_umbilical *u, const double top[3], double gli
     }
     memset(L->c.v, 0, 3 * (size_t)(L->m > 0 ? L->m : 1) * sizeof(double));
     L->water_valid = 0;
+    forget_step(L);
     L->t_c = 0.0;
     return z - top[2];
 }
@@ -830,4 +999,5 @@ void gs_umbilical_lumped_set_time(gs_umbilical *u, double t_s)
     lumped *L = u->data;
     L->t_c = t_s;
     L->water_valid = 0;
+    forget_step(L);
 }
