@@ -1,5 +1,6 @@
 /* cmd_run: `glidesim run SCENE`: load and check the scene, simulate it, and
- * write DIR/timeseries.csv and DIR/summary.json. Order matters for the
+ * write DIR/timeseries.csv, DIR/summary.json (and DIR/umbilical.nc when the
+ * scene's output.umbilical_nc asks for it). Order matters for the
  * promises in the help text: nothing is created before the scene is valid,
  * and the two outputs appear only once both are completely written. */
 #define _POSIX_C_SOURCE 200809L
@@ -23,7 +24,9 @@ static const gs_cli_desc RUN_CLI = {
     .command = "run",
     .summary = "Simulates SCENE (a scene .yaml, see docs/scenes.md) and writes\n"
                "DIR/timeseries.csv (one row per output sample) and DIR/summary.json\n"
-               "(the resolved scene, Hs, per-phase and heading statistics, tension).",
+               "(the resolved scene, Hs, per-phase and heading statistics, tension),\n"
+               "and DIR/umbilical.nc (the cable record, NetCDF) for the lumped cable, or\n"
+               "for the spring with --set output.umbilical_nc=always.",
     .details = "Nothing is written when the scene is invalid. DIR holds one run: it is locked\n"
                "(a second run or render into it is refused, exit 2), the outputs are written\n"
                "to a private staging folder and swapped in whole at the end, so DIR holds\n"
@@ -114,7 +117,11 @@ static int simulate(const gs_cli *cli, gs_scene *sc, const char *dir)
             gs_cli_print_error(&err);
             status = 1;
         } else if (!cli->quiet) {
-            fprintf(stderr, "glidesim: wrote %s/timeseries.csv (%zu rows) and %s/summary.json\n", dir, rec.n, dir);
+            if (rec.cable.n_nodes >= 2 && gs_run_umbilical_writes_nc(sc))
+                fprintf(stderr, "glidesim: wrote %s/timeseries.csv (%zu rows), %s/summary.json and %s/umbilical.nc\n",
+                        dir, rec.n, dir, dir);
+            else
+                fprintf(stderr, "glidesim: wrote %s/timeseries.csv (%zu rows) and %s/summary.json\n", dir, rec.n, dir);
             print_headline(sc, &m);
         }
     }
