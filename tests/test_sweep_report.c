@@ -190,5 +190,7 @@ static void test_report_page(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_maps), cmocka_unit_test(test_report_page)};
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    int rc = cmocka_run_group_tests(tests, NULL, NULL);
+    gs_plot_shutdown(); /* the font caches, for the leak checker */
+    return rc;
 }
