@@ -7,6 +7,7 @@
 
 #include "cable_load.h"
 #include "commands.h"
+#include "plot_args.h"
 #include "plot.h"
 
 static void plot_usage(FILE *f)
@@ -43,17 +44,6 @@ static int bad(const char *fmt, const char *arg)
     fprintf(stderr, fmt, arg);
     fprintf(stderr, " (see glidesim plot --help)\n");
     return 2;
-}
-
-static int parse_size(const char *s, double *w, double *h)
-{
-    char *end;
-    *w = strtod(s, &end);
-    if (end == s || (*end != 'x' && *end != 'X')) return -1;
-    const char *p = end + 1;
-    *h = strtod(p, &end);
-    if (end == p || *end != '\0') return -1;
-    return (*w >= 20 && *w <= 2000 && *h >= 20 && *h <= 2000) ? 0 : -1;
 }
 
 static int parse_window(const char *s, double *t0, double *t1)
@@ -119,13 +109,10 @@ static int parse_args(int argc, char **argv, plot_args *a)
                 if (a->n_labels >= GS_PLOT_RUNS_MAX) return bad("more than %s labels", "8");
                 a->labels[a->n_labels++] = v;
             } else if (!strcmp(o, "--size")) {
-                if (parse_size(v, &a->file.width_mm, &a->file.height_mm))
+                if (gs_plot_parse_size(v, &a->file.width_mm, &a->file.height_mm))
                     return bad("--size '%s': expected WxH in mm, each 20..2000 (e.g. 160x100)", v);
             } else {
-                char *end;
-                a->file.dpi = strtod(v, &end);
-                if (end == v || *end || a->file.dpi < 30 || a->file.dpi > 2400)
-                    return bad("--dpi '%s': expected a number from 30 to 2400", v);
+                if (gs_plot_parse_dpi(v, &a->file.dpi)) return bad("--dpi '%s': expected a number from 30 to 2400", v);
             }
         } else if (o[0] == '-' && o[1] != '\0') {
             return bad("unknown option '%s'", o);
@@ -145,26 +132,7 @@ static int parse_args(int argc, char **argv, plot_args *a)
     }
     if (!a->out) return bad("%s", "-o FILE is required");
     if (a->n_labels > a->n_dirs) return bad("%s", "more --label options than run folders");
-    /* --size and --dpi are each in range, but a PNG of both may not be:
-     * cairo's image surfaces stop at 32767 pixels a side, and the pixels
-     * are held in memory (4 bytes each). Checked here, before any work. */
-    size_t ol = strlen(a->out);
-    if (ol >= 4 && !strcmp(a->out + ol - 4, ".png")) {
-        double w_mm = a->file.width_mm > 0 ? a->file.width_mm : 160,
-               h_mm = a->file.height_mm > 0 ? a->file.height_mm : 100;
-        double dpi = a->file.dpi > 0 ? a->file.dpi : 200;
-        double wpx = w_mm / 25.4 * dpi, hpx = h_mm / 25.4 * dpi, side = wpx > hpx ? wpx : hpx;
-        const double max_side = 32767, max_pixels = 268435456.0; /* 1 GiB of ARGB */
-        if (side > max_side || wpx * hpx > max_pixels) {
-            double dpi_side = max_side / (side / dpi), dpi_area = dpi * sqrt(max_pixels / (wpx * hpx));
-            fprintf(stderr,
-                    "glidesim plot: --size %gx%g mm at --dpi %g is a %.0fx%.0f pixel PNG; at most 32767 pixels a "
-                    "side and 268 million pixels: use --dpi %.0f or less for this size (or SVG/PDF)\n",
-                    w_mm, h_mm, dpi, wpx, hpx, floor(dpi_side < dpi_area ? dpi_side : dpi_area));
-            return 2;
-        }
-    }
-    return 0;
+    return gs_plot_check_png_size(a->out, &a->file);
 }
 
 static int report(const gs_error *err)

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "plot_args.h"
 #include "sweep_figures.h"
 
 static int bad(const char *what, const char *arg)
@@ -40,12 +41,12 @@ int gs_cmd_plot_sweep(int argc, char **argv)
             d.y_col = argv[++i];
         else if (!strcmp(a, "--title") && has)
             d.title = argv[++i];
-        else if (!strcmp(a, "--dpi") && has)
-            file.dpi = atof(argv[++i]);
-        else if (!strcmp(a, "--size") && has) {
-            if (sscanf(argv[++i], "%lfx%lf", &file.width_mm, &file.height_mm) != 2 || file.width_mm < 20 ||
-                file.height_mm < 20)
-                return bad("--size expects WxH in mm, got", argv[i]);
+        else if (!strcmp(a, "--dpi") && has) {
+            if (gs_plot_parse_dpi(argv[++i], &file.dpi))
+                return bad("--dpi expects a number from 30 to 2400, got", argv[i]);
+        } else if (!strcmp(a, "--size") && has) {
+            if (gs_plot_parse_size(argv[++i], &file.width_mm, &file.height_mm))
+                return bad("--size expects WxH in mm, each 20..2000, got", argv[i]);
         } else if (a[0] == '-')
             return bad("unknown option (or missing value) for a sweep figure:", a);
         else if (!d.dir)
@@ -55,6 +56,7 @@ int gs_cmd_plot_sweep(int argc, char **argv)
     }
     if (!d.dir) return bad("missing the sweep folder", NULL);
     if (!out) return bad("missing -o FILE", NULL);
+    if (gs_plot_check_png_size(out, &file)) return 2;
     gs_error err;
     memset(&err, 0, sizeof err);
     if (gs_sweep_plot_write(out, &file, &d, &err)) {

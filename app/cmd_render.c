@@ -6,6 +6,7 @@
  * once with exit status 2 and nothing written. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,6 +92,21 @@ static int apply_options(gs_scene *sc, gs_error *err)
     if (fps != (double)(long)fps)
         return gs_error_set(err, GS_ERR_INPUT, sc->path, 0, "render.fps",
                             "%g: the video frame rate must be a whole number", fps);
+    /* the frame count, checked in double before it becomes an integer: a
+     * tiny render.time_scale asked for 10^301 frames. Blamed on the key
+     * that made it large, of those the scene gives. */
+    double frames = gs_render_frame_count_exact(rs, &sc->sim);
+    if (!(frames <= (double)GS_RENDER_MAX_FRAMES)) {
+        static const char *const BLAME[] = {"render.time_scale", "render.fps", "render.end_s", "sim.duration_s"};
+        const char *key = BLAME[3];
+        for (int i = 2; i >= 0; i--)
+            if (gs_scene_origin(&sc->origins, BLAME[i])) key = BLAME[i];
+        return gs_scene_origin_error(err, &sc->origins, sc->path, key,
+                                     "the render would have %.3g frames (fps %g x the %g s rendered / time_scale "
+                                     "%g): more than the %ld a render may have",
+                                     frames, fps, gs_render_time_scale(rs) * frames / fps, gs_render_time_scale(rs),
+                                     GS_RENDER_MAX_FRAMES);
+    }
     return 0;
 }
 

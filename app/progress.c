@@ -23,8 +23,10 @@ void gs_progress_format_duration(double s, char *buf, size_t size)
         snprintf(buf, size, "%.1fs", s);
     else if (s < 3600)
         snprintf(buf, size, "%dm%02ds", (int)(s / 60), (int)fmod(s, 60));
-    else
+    else if (s < 3600.0 * 1e6) /* (int) of the hours in range */
         snprintf(buf, size, "%dh%02dm", (int)(s / 3600), (int)fmod(s / 60, 60));
+    else
+        snprintf(buf, size, ">1e6h"); /* a rate near zero: the estimate means nothing */
 }
 
 gs_progress gs_progress_make(const gs_progress_desc *desc)

@@ -64,15 +64,21 @@ int gs_render_desc_from_settings(const gs_render_settings *rs, const gs_sim_desc
 
 double gs_render_time_scale(const gs_render_settings *rs) { return rs->time_scale > 0 ? rs->time_scale : 1.0; }
 
-long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim, double *t0)
+double gs_render_frame_count_exact(const gs_render_settings *rs, const gs_sim_desc *sim)
 {
     /* video frames per simulated second */
     double fps = (rs->fps > 0 ? rs->fps : 30.0) / gs_render_time_scale(rs);
     double start = rs->start_s > 0 ? rs->start_s : 0.0;
     double end = rs->end_s > 0 && rs->end_s < sim->duration_s ? rs->end_s : sim->duration_s;
-    if (t0) *t0 = start;
     if (end <= start) return 0;
-    return (long)floor((end - start) * fps + 0.5);
+    return floor((end - start) * fps + 0.5);
+}
+
+long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim, double *t0)
+{
+    if (t0) *t0 = rs->start_s > 0 ? rs->start_s : 0.0;
+    double n = gs_render_frame_count_exact(rs, sim);
+    return n <= (double)GS_RENDER_MAX_FRAMES ? (long)n : GS_RENDER_MAX_FRAMES;
 }
 
 static int is_figure_layout(const gs_render_settings *rs) { return strcmp(rs->layout, "figure") == 0; }

@@ -21,6 +21,12 @@ double gs_render_time_scale(const gs_render_settings *rs);
 /* Number of frames and the first frame's time for these settings
  * (frames = simulated span x fps / time_scale). */
 long gs_render_frame_count(const gs_render_settings *rs, const gs_sim_desc *sim, double *t0_s);
+/* The same count in double, before any conversion: what a caller checks
+ * against GS_RENDER_MAX_FRAMES (the count above it is held at it). */
+double gs_render_frame_count_exact(const gs_render_settings *rs, const gs_sim_desc *sim);
+/* The most frames a render may have (10^7: 93 hours of 30 fps video). A
+ * tiny render.time_scale once asked for 10^301, beyond any integer. */
+#define GS_RENDER_MAX_FRAMES 10000000L
 
 typedef void (*gs_render_progress_fn)(void *user, long frames_done, long frames_total);
 

@@ -447,6 +447,7 @@ static int load_tree(gs_scene *sc, gs_ynode *root, const char *const *sets, int 
     if (gs_keys_apply(&d, root, err)) return -1;
     if (check_rules(sc, root, err)) return -1;
     if (load_vehicle(sc, root, err) || load_rao(sc, root, err)) return -1;
+    gs_scene_origins_record(&sc->origins, root);
     return sim_check(sc, root, err);
 }
 

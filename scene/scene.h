@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "../sim/sim.h"
+#include "scene_origin.h"
 
 /* The scene's render: section (zero / "" fields mean the documented default). */
 typedef struct gs_render_settings {
@@ -71,6 +72,7 @@ typedef struct gs_scene {
     gs_rao_data rao;           /* loaded when rao_file is set; sim.loads.rao points here
                                 * (so a copied gs_scene still points at the original) */
     int rao_loaded;
+    gs_scene_origins origins; /* where render.* and sim.* were given, for later errors */
 } gs_scene;
 
 /* Loads path, applies the "--set key.path=value" overrides (value parsed as

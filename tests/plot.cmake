@@ -13,7 +13,7 @@ if(TARGET gs_plot)
   gs_add_test(test_plot_cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_cli.c
               ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_fixture.c ${PROJECT_SOURCE_DIR}/app/cmd_plot.c
               ${PROJECT_SOURCE_DIR}/app/cable_load.c ${PROJECT_SOURCE_DIR}/app/umbilical_nc_vars.c
-              ${PROJECT_SOURCE_DIR}/app/cmd_plot_sweep.c
+              ${PROJECT_SOURCE_DIR}/app/cmd_plot_sweep.c ${PROJECT_SOURCE_DIR}/app/plot_args.c
               LIBS gs_plot PkgConfig::GS_NETCDF)
   target_include_directories(test_plot_cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
   # The whole report with one seed: seconds in a release build, minutes

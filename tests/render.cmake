@@ -36,4 +36,10 @@ if(TARGET gs_render)
               SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_render_folder.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
               LIBS PkgConfig::GS_RENDER_TEST_AV NO_SANITIZE)
   add_dependencies(test_render_folder glidesim)
+  # edge values that once reached a float -> int cast out of range; render.* errors' lines
+  gs_add_test(test_edge_values
+              SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_edge_values.c ${CMAKE_CURRENT_SOURCE_DIR}/cli_test_util.c
+                      ${PROJECT_SOURCE_DIR}/app/progress.c
+              LIBS gs_render)
+  add_dependencies(test_edge_values glidesim)
 endif()
