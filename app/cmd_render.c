@@ -86,12 +86,12 @@ static int apply_options(gs_scene *sc, gs_error *err)
     }
     if (opt_backend) snprintf(rs->backend, sizeof rs->backend, "%s", opt_backend);
     if (rs->video >= 0 && !gs_video_codec_available(rs->codec))
-        return gs_error_set(err, GS_ERR_INPUT, sc->path, 0, "render.codec",
-                            "no video encoder named '%s' in this FFmpeg", rs->codec);
-    double fps = rs->fps > 0 ? rs->fps : 30.0;
-    if (fps != (double)(long)fps)
-        return gs_error_set(err, GS_ERR_INPUT, sc->path, 0, "render.fps",
-                            "%g: the video frame rate must be a whole number", fps);
+        return gs_scene_origin_error(err, &sc->origins, sc->path, "render.codec",
+                                     "no video encoder named '%s' in this FFmpeg", rs->codec);
+    double fps = rs->fps > 0 ? rs->fps : 30.0; /* (0, 1000] by the key table */
+    if (fps != floor(fps))
+        return gs_scene_origin_error(err, &sc->origins, sc->path, "render.fps",
+                                     "%g: the video frame rate must be a whole number", fps);
     /* the frame count, checked in double before it becomes an integer: a
      * tiny render.time_scale asked for 10^301 frames. Blamed on the key
      * that made it large, of those the scene gives. */
@@ -110,6 +110,19 @@ static int apply_options(gs_scene *sc, gs_error *err)
     return 0;
 }
 
+/* An error about a render.* or sim.* key found after loading names the
+ * file and line where the key was given (scene_origin.h). */
+static void locate(const gs_scene *sc, gs_error *err)
+{
+    const gs_key_origin *k = err->line == 0 && err->key[0] ? gs_scene_origin(&sc->origins, err->key) : NULL;
+    if (k && (!err->file[0] || !strcmp(err->file, sc->path))) {
+        snprintf(err->file, sizeof err->file, "%s", k->file);
+        err->line = k->line;
+    } else if (!err->file[0]) {
+        snprintf(err->file, sizeof err->file, "%s", sc->path);
+    }
+}
+
 /* An unknown codec or preset is found now, not after the simulation. */
 static int check_encoder(const gs_scene *sc, const gs_render_desc *probe, gs_error *err)
 {
@@ -121,7 +134,8 @@ static int check_encoder(const gs_scene *sc, const gs_render_desc *probe, gs_err
                         .crf = rs->crf,
                         .preset = rs->preset};
     if (gs_video_check_settings(&vd, err) == 0) return 0;
-    snprintf(err->file, sizeof err->file, "%s", sc->path);
+    err->file[0] = '\0';
+    locate(sc, err);
     return -1;
 }
 
@@ -141,7 +155,7 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     memset(&err, 0, sizeof err);
     gs_render_desc probe;
     if (apply_options(sc, &err) || gs_render_desc_from_settings(&sc->render, &sc->sim, &probe, &err)) {
-        if (!err.file[0]) snprintf(err.file, sizeof err.file, "%s", sc->path);
+        locate(sc, &err);
         gs_cli_print_error(&err);
         return 2;
     }
@@ -151,8 +165,12 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         snprintf(video_name, sizeof video_name, "%s", rs->video_file);
     else
         snprintf(video_name, sizeof video_name, "%s.mp4", sc->name);
-    if (rs->video >= 0 &&
-        gs_run_dir_check_name(video_name, sc->path, 0, opt_video ? "--video" : "render.video_file", &err)) {
+    const gs_key_origin *vf = opt_video ? NULL : gs_scene_origin(&sc->origins, "render.video_file");
+    if (rs->video >= 0 && gs_run_dir_check_name(video_name,
+                                                vf          ? vf->file
+                                                : opt_video ? ""
+                                                            : sc->path,
+                                                vf ? vf->line : 0, opt_video ? "--video" : "render.video_file", &err)) {
         gs_cli_print_error(&err);
         return 2;
     }

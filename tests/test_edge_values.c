@@ -4,7 +4,8 @@
  * 3e302 frames; plot's --dpi nan and a sweep figure's unbounded --size and
  * --dpi became pixel counts; a progress estimate of 1e300 s became hours.
  * Each is now refused first, exit 2, naming file, line and key (or the
- * option), or held in range. */
+ * option), or held in range. Also: every render.* error found after loading
+ * (output name, codec, preset, frame count) names the line of its key. */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
 #include <stdarg.h>
@@ -85,6 +86,19 @@ static void test_frame_count_held_in_range(void **state)
     assert_int_equal(gs_render_frame_count(&rs, &sim, NULL), 150);
 }
 
+static void test_render_key_errors_name_their_line(void **state)
+{
+    (void)state;
+    render_refused("edge_vf", "1", "video_file: timeseries.csv", NULL,
+                   "S:6: render.video_file: 'timeseries.csv' is one of the run's own files");
+    render_refused("edge_vf2", "1", "video_file: ../x.mp4", NULL, "S:6: render.video_file: '../x.mp4'");
+    render_refused("edge_codec", "1", "codec: nosuchcodec", NULL, "S:6: render.codec: no video encoder named");
+    render_refused("edge_preset", "1", "preset: nosuchpreset", NULL, "S:6: render.preset:");
+    /* given with --set, the error says so */
+    static const char *const set[] = {"--set", "render.video_file=summary.json", NULL};
+    render_refused("edge_vf3", "1", "camera: side", set, "--set: render.video_file: 'summary.json'");
+}
+
 static void plot_refused(const char *const *args, const char *expect)
 {
     cli_result r = cli_run(NULL, args);
@@ -125,6 +139,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tiny_time_scale_refused_at_its_line),
         cmocka_unit_test(test_frame_count_held_in_range),
+        cmocka_unit_test(test_render_key_errors_name_their_line),
         cmocka_unit_test(test_plot_sizes_refused_first),
         cmocka_unit_test(test_progress_of_any_length),
     };
