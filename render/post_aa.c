@@ -84,7 +84,6 @@ int gs_post_make(gs_post *p, int w, int h, gs_aa_mode mode, int msaa_samples, gs
     if (!(p->prog = gs_gl_program_make("post.vert.glsl", "post_aa.frag.glsl", err))) return -1;
     glUseProgram(p->prog);
     glUniform1i(glGetUniformLocation(p->prog, "u_src"), 0);
-    p->u_mode = glGetUniformLocation(p->prog, "u_mode");
     p->u_size = glGetUniformLocation(p->prog, "u_size");
     glGenVertexArrays(1, &p->vao);
     return 0;
@@ -108,21 +107,29 @@ void gs_post_begin(const gs_post *p)
     glViewport(0, 0, p->width, p->height);
 }
 
+/* The copy, flipped to top row first, is a blit (nearest, same size: exact);
+ * the anti-aliasing pass then redraws only the pixels on edges. A shader
+ * doing both (copy where flat) cost llvmpipe about 0.3 s of CPU a frame at
+ * 1280 x 720, since every pixel ran the whole edge search under a mask. */
 static int pass_and_read(const gs_post *p, uint8_t *rgba, gs_error *err)
 {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, p->fbo_scene);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, p->fbo_out);
+    glBlitFramebuffer(0, 0, p->width, p->height, 0, p->height, p->width, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, p->fbo_out);
     glViewport(0, 0, p->width, p->height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glUseProgram(p->prog);
-    glUniform1i(p->u_mode, p->mode == GS_AA_FXAA ? 1 : 0);
-    glUniform2i(p->u_size, p->width, p->height);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, p->tex_scene);
-    glBindVertexArray(p->vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-    glEnable(GL_DEPTH_TEST);
+    if (p->mode == GS_AA_FXAA) {
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        glUseProgram(p->prog);
+        glUniform2i(p->u_size, p->width, p->height);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, p->tex_scene);
+        glBindVertexArray(p->vao);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glEnable(GL_DEPTH_TEST);
+    }
     gs_frame_profile_mark(p->profile, GS_STAGE_POST);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, p->width, p->height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);

@@ -33,7 +33,7 @@ typedef struct gs_post {
     GLuint fbo_ms, rb_ms_color, rb_ms_depth;
     GLuint fbo_out, rb_out;
     GLuint prog, vao;
-    GLint u_mode, u_size;
+    GLint u_size;
     gs_frame_profile *profile; /* NULL: not profiled */
 } gs_post;
 

@@ -1,15 +1,16 @@
-// post_aa.frag: the frame's last pass. Copies the rendered image, flipped to
-// top-row-first so it is read back straight into PNG/video order, and in
-// mode 1 anti-aliases it (an FXAA-style pass written for glidesim): where
-// the local luma contrast is below the threshold the pixel is copied
-// unchanged; on an edge, the edge's direction is found from the 3x3
+// post_aa.frag: the anti-aliasing pass (FXAA-style, written for glidesim),
+// drawn over the frame that a flipped blit already copied top-row-first
+// (render/post_aa.c). Where the local luma contrast is below the threshold
+// the pixel is discarded, so the copy stays as it is: llvmpipe skips the
+// rest of the shader for a block whose pixels are all discarded, which is
+// nearly all of sky and open water (a `return` would not skip it: both
+// sides of a branch run under a mask). On an edge, the edge's direction is found from the 3x3
 // neighbourhood, its two ends are searched along it, and the pixel is
 // resampled (bilinear) across the edge by how far it lies from the nearer
 // end, or by the sub-pixel contrast for features thinner than a pixel.
 // Integer and fixed-step arithmetic only, no noise: deterministic.
 uniform sampler2D u_src;
 uniform ivec2 u_size;  // source size in pixels
-uniform int u_mode;    // 0 copy, 1 anti-alias
 out vec4 frag;
 
 const float EDGE_MIN = 1.0 / 32.0;  // darkest contrast treated as an edge
@@ -35,19 +36,13 @@ void main()
     // output row y (GL, bottom-up) holds source row size-1-y: top row first
     g_p = ivec2(int(gl_FragCoord.x), u_size.y - 1 - int(gl_FragCoord.y));
     vec4 c = texelFetch(u_src, g_p, 0);
-    if (u_mode == 0) {
-        frag = c;
-        return;
-    }
     float lm = luma(c.rgb);
     float ln = luma_at(0, 1), ls = luma_at(0, -1), le = luma_at(1, 0), lw = luma_at(-1, 0);
     float lo = min(lm, min(min(ln, ls), min(le, lw)));
     float hi = max(lm, max(max(ln, ls), max(le, lw)));
     float range = hi - lo;
-    if (range < max(EDGE_MIN, hi * EDGE_REL)) {
-        frag = c;  // flat: untouched
-        return;
-    }
+    if (range < max(EDGE_MIN, hi * EDGE_REL))
+        discard;  // flat: the copy underneath stays, untouched
     float lne = luma_at(1, 1), lnw = luma_at(-1, 1), lse = luma_at(1, -1), lsw = luma_at(-1, -1);
     // second differences across rows (a horizontal edge) and across columns
     float across_rows = abs(lnw + lsw - 2.0 * lw) + 2.0 * abs(ln + ls - 2.0 * lm) + abs(lne + lse - 2.0 * le);
