@@ -97,7 +97,7 @@ int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev, do
     glGenVertexArrays(1, &g->vao_empty);
     for (int i = 0; i < GS_MODEL_COUNT; i++)
         if (load_model(&g->models[i], MODEL_FILES[i], err) != 0) return -1;
-    g->sea_nodes = sea->n * sea->n;
+    g->sea_nodes = sea->vertex_count;
     g->sea_vertices = malloc(sizeof(float) * 6 * (size_t)g->sea_nodes);
     if (!g->sea_vertices) return gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
     glGenVertexArrays(1, &g->sea_vao);
@@ -111,9 +111,7 @@ int gs_scene_gl_make(gs_scene_gl *g, const gs_sea_mesh *sea, double sun_elev, do
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, (void *)12);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->sea_ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(unsigned) * (size_t)sea->index_count), sea->indices,
-                 GL_STATIC_DRAW);
-    g->sea_index_count = sea->index_count;
+    g->sea_index_count = 0; /* the triangles come with the first upload */
     make_tube_buffers(g);
     if (gs_scene_gl_reserve_tube(g, GS_TUBE_SEGMENTS + 1, err) != 0) return -1;
     glGenVertexArrays(1, &g->trail_vao);
@@ -147,24 +145,33 @@ void gs_scene_gl_free(gs_scene_gl *g)
 
 void gs_scene_gl_upload_sea(gs_scene_gl *g, const gs_sea_mesh *sea, const double eye[3])
 {
-    int n = sea->n;
     float *v = g->sea_vertices;
-    for (int r = 0; r < n; r++) {
-        double north = gs_sea_mesh_node_north(sea, r);
-        for (int c = 0; c < n; c++) {
-            size_t i = (size_t)r * (size_t)n + (size_t)c;
-            double east = gs_sea_mesh_node_east(sea, c);
-            /* GL: x east, y up, z south; normal of y = eta(n, e) */
-            double nx = -sea->deta_de[i], ny = 1.0, nz = sea->deta_dn[i];
-            double inv = 1.0 / sqrt(nx * nx + ny * ny + nz * nz);
-            float *o = v + 6 * i;
-            o[0] = (float)(east - eye[0]);
-            o[1] = (float)(sea->eta_m[i] - eye[1]);
-            o[2] = (float)(-north - eye[2]);
-            o[3] = (float)(nx * inv);
-            o[4] = (float)(ny * inv);
-            o[5] = (float)(nz * inv);
+    for (int i = 0; i < sea->vertex_count; i++) {
+        float *o = v + 6 * (size_t)i;
+        if (!gs_sea_mesh_vertex_used(sea, i)) {
+            memset(o, 0, 6 * sizeof(float)); /* under a finer level: never drawn */
+            continue;
         }
+        double north, east;
+        gs_sea_mesh_vertex(sea, i, &north, &east);
+        /* GL: x east, y up, z south; normal of y = eta(n, e) */
+        double nx = -sea->deta_de[i], ny = 1.0, nz = sea->deta_dn[i];
+        double inv = 1.0 / sqrt(nx * nx + ny * ny + nz * nz);
+        o[0] = (float)(east - eye[0]);
+        o[1] = (float)(sea->eta_m[i] - eye[1]);
+        o[2] = (float)(-north - eye[2]);
+        o[3] = (float)(nx * inv);
+        o[4] = (float)(ny * inv);
+        o[5] = (float)(nz * inv);
+    }
+    if (g->sea_index_count == 0 || memcmp(g->sea_levels, sea->level, sizeof g->sea_levels) != 0) {
+        /* the levels moved: new triangles */
+        glBindVertexArray(g->sea_vao);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(unsigned) * (size_t)sea->index_count), sea->indices,
+                     GL_STREAM_DRAW);
+        glBindVertexArray(0);
+        g->sea_index_count = sea->index_count;
+        memcpy(g->sea_levels, sea->level, sizeof g->sea_levels);
     }
     glBindBuffer(GL_ARRAY_BUFFER, g->sea_vbo);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(float) * 6 * (size_t)g->sea_nodes), v, GL_STREAM_DRAW);

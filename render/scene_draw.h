@@ -32,7 +32,8 @@ typedef struct gs_scene_gl {
     gs_gl_mesh models[GS_MODEL_COUNT];
     GLuint sea_vao, sea_vbo, sea_ibo;
     int sea_index_count;
-    float *sea_vertices; /* 6 floats per node, camera-relative */
+    gs_sea_level sea_levels[GS_SEA_MAX_LEVELS]; /* placement of the triangles last uploaded */
+    float *sea_vertices;                        /* 6 floats per node, camera-relative */
     int sea_nodes;
     GLuint tube_vao, tube_vbo, tube_ibo;
     int tube_cap_rings; /* rings the buffers hold */
