@@ -239,7 +239,17 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
     if (rc == 0) {
         gs_metrics m;
         gs_metrics_compute(&rec, &sc->sim, &m);
-        rc = gs_run_outputs_write(rd, sc, &rec, &m, &err);
+        gs_summary_render sr = {.backend = rs->backend[0] ? rs->backend : "osmesa",
+                                .device = res.gl_device,
+                                .gl_vendor = res.gl_vendor,
+                                .gl_renderer = res.gl_renderer,
+                                .gl_version = res.gl_version,
+                                .antialias = rs->antialias[0] ? rs->antialias : "fxaa",
+                                .frames = res.frames,
+                                .width = probe.width,
+                                .height = probe.height,
+                                .fps = (int)(rs->fps > 0 ? rs->fps : 30)};
+        rc = gs_run_outputs_write_render(rd, sc, &rec, &m, &sr, &err);
     }
     /* a diverged run's rows replace the earlier run they would contradict */
     int keep = rc == 0 || (err.kind == GS_ERR_DIVERGED && gs_run_outputs_write_partial(rd, &rec, cli->quiet) == 0);
@@ -256,8 +266,9 @@ static int render_scene(const gs_cli *cli, gs_scene *sc)
         return gs_cli_exit_status(&err);
     }
     if (!cli->quiet) {
-        fprintf(stderr, "glidesim: %ld frames %dx%d in %.1f s (%.1f frames/s) on %s\n", res.frames, probe.width,
-                probe.height, res.wall_s, res.wall_s > 0 ? res.frames / res.wall_s : 0.0, res.gl_renderer);
+        fprintf(stderr, "glidesim: %ld frames %dx%d in %.1f s (%.1f frames/s) on %s (%s; %s)\n", res.frames,
+                probe.width, probe.height, res.wall_s, res.wall_s > 0 ? res.frames / res.wall_s : 0.0, res.gl_renderer,
+                res.gl_vendor, res.gl_device);
         if (d.video_path) fprintf(stderr, "glidesim: wrote %s/%s (%s)\n", dir, video_name, res.codec);
         if (res.pngs) fprintf(stderr, "glidesim: wrote %ld PNGs in %s/frames\n", res.pngs, dir);
         fprintf(stderr, "glidesim: wrote %s/timeseries.csv and %s/summary.json\n", dir, dir);

@@ -71,8 +71,35 @@ static void write_heading(gs_json *j, const gs_metrics *m)
     gs_json_object_end(j);
 }
 
+static void write_render(gs_json *j, const gs_summary_render *r)
+{
+    gs_json_key(j, "render");
+    gs_json_object_begin(j);
+    const char *keys[] = {"backend", "device", "gl_vendor", "gl_renderer", "gl_version", "antialias"};
+    const char *vals[] = {r->backend, r->device, r->gl_vendor, r->gl_renderer, r->gl_version, r->antialias};
+    for (int i = 0; i < 6; i++) {
+        gs_json_key(j, keys[i]);
+        gs_json_string(j, vals[i] ? vals[i] : "");
+    }
+    gs_json_key(j, "frames");
+    gs_json_int(j, r->frames);
+    gs_json_key(j, "width");
+    gs_json_int(j, r->width);
+    gs_json_key(j, "height");
+    gs_json_int(j, r->height);
+    gs_json_key(j, "fps");
+    gs_json_int(j, r->fps);
+    gs_json_object_end(j);
+}
+
 int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, size_t n_samples,
                             const gs_umbilical_summary *u)
+{
+    return gs_output_summary_write_render(f, sc, m, n_samples, u, NULL);
+}
+
+int gs_output_summary_write_render(FILE *f, const gs_scene *sc, const gs_metrics *m, size_t n_samples,
+                                   const gs_umbilical_summary *u, const gs_summary_render *render)
 {
     gs_json j;
     gs_json_init(&j, f, 0);
@@ -104,6 +131,7 @@ int gs_output_summary_write(FILE *f, const gs_scene *sc, const gs_metrics *m, si
     gs_json_number(&j, m->sg_speed_std_m_s);
     gs_json_key(&j, "sf_speed_mean_m_s");
     gs_json_number(&j, m->sf_speed_mean_m_s);
+    if (render) write_render(&j, render);
     gs_json_object_end(&j);
     fputc('\n', f);
     return ferror(f) ? -1 : 0;

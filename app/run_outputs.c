@@ -35,6 +35,12 @@ static int commit_output(const gs_run_dir *rd, const char *name, gs_atomic_file 
 int gs_run_outputs_write(const gs_run_dir *rd, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
                          gs_error *err)
 {
+    return gs_run_outputs_write_render(rd, sc, rec, m, NULL, err);
+}
+
+int gs_run_outputs_write_render(const gs_run_dir *rd, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
+                                const gs_summary_render *render, gs_error *err)
+{
     gs_atomic_file af;
     if (open_output(rd, "timeseries.csv", &af, err)) return -1;
     if (commit_output(rd, "timeseries.csv", &af, gs_output_csv_write(af.f, rec) != 0, err)) return -1;
@@ -47,8 +53,9 @@ int gs_run_outputs_write(const gs_run_dir *rd, const gs_scene *sc, const gs_reco
     }
     int rc = open_output(rd, "summary.json", &af, err);
     if (rc == 0)
-        rc = commit_output(rd, "summary.json", &af,
-                           gs_output_summary_write(af.f, sc, m, rec->n, u.n_nodes ? &u : NULL) != 0, err);
+        rc =
+            commit_output(rd, "summary.json", &af,
+                          gs_output_summary_write_render(af.f, sc, m, rec->n, u.n_nodes ? &u : NULL, render) != 0, err);
     gs_umbilical_summary_free(&u);
     return rc;
 }

@@ -10,11 +10,16 @@
 #include "../sim/error.h"
 #include "../sim/metrics.h"
 #include "../sim/record.h"
+#include "output_summary.h"
 #include "run_dir.h"
 
 /* 0, or -1 with err (kind GS_ERR_IO, naming the final path). */
 int gs_run_outputs_write(const gs_run_dir *rd, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
                          gs_error *err);
+
+/* The same for `glidesim render`, with the renderer block in summary.json. */
+int gs_run_outputs_write_render(const gs_run_dir *rd, const gs_scene *sc, const gs_record *rec, const gs_metrics *m,
+                                const gs_summary_render *render, gs_error *err);
 
 /* What a diverged run got through, as timeseries.partial.csv — a name no
  * reader mistakes for a finished run (there is no summary.json); says where

@@ -14,6 +14,8 @@ struct gs_gl_context {
     void *impl;
     char renderer[128];
     char version[128];
+    char vendor[128];
+    char device[256];
 };
 
 int gs_gl_backend_parse(const char *name, gs_gl_backend *out)
@@ -54,6 +56,9 @@ gs_gl_context *gs_gl_context_make(const gs_gl_context_desc *desc, gs_error *err)
     }
     copy_gl_string(ctx->renderer, sizeof ctx->renderer, GL_RENDERER);
     copy_gl_string(ctx->version, sizeof ctx->version, GL_VERSION);
+    copy_gl_string(ctx->vendor, sizeof ctx->vendor, GL_VENDOR);
+    snprintf(ctx->device, sizeof ctx->device, "%s",
+             desc->backend == GS_GL_BACKEND_EGL ? gs_gl_egl_device(ctx->impl) : "OSMesa (off-screen Mesa)");
     return ctx;
 }
 
@@ -74,3 +79,5 @@ int gs_gl_context_make_current(gs_gl_context *ctx)
 
 const char *gs_gl_context_renderer(const gs_gl_context *ctx) { return ctx->renderer; }
 const char *gs_gl_context_version(const gs_gl_context *ctx) { return ctx->version; }
+const char *gs_gl_context_vendor(const gs_gl_context *ctx) { return ctx->vendor; }
+const char *gs_gl_context_device(const gs_gl_context *ctx) { return ctx->device; }

@@ -22,9 +22,13 @@ typedef struct gs_gl_context gs_gl_context;
 gs_gl_context *gs_gl_context_make(const gs_gl_context_desc *desc, gs_error *err);
 void gs_gl_context_free(gs_gl_context *ctx);
 int gs_gl_context_make_current(gs_gl_context *ctx);
-/* GL_RENDERER and GL_VERSION, read once at creation. */
+/* GL_RENDERER, GL_VERSION and GL_VENDOR, read once at creation. */
 const char *gs_gl_context_renderer(const gs_gl_context *ctx);
 const char *gs_gl_context_version(const gs_gl_context *ctx);
+const char *gs_gl_context_vendor(const gs_gl_context *ctx);
+/* Which device or platform the context runs on: "OSMesa", "EGL device 0
+ * of 2 (hardware, /dev/dri/renderD128)", "EGL surfaceless platform ...". */
+const char *gs_gl_context_device(const gs_gl_context *ctx);
 /* Parses "osmesa" / "egl" ("" -> osmesa); -1 if unknown. */
 int gs_gl_backend_parse(const char *name, gs_gl_backend *out);
 
@@ -34,6 +38,7 @@ int gs_gl_osmesa_make_current(void *impl);
 void gs_gl_osmesa_free(void *impl);
 void *gs_gl_egl_make(gs_error *err);
 int gs_gl_egl_make_current(void *impl);
+const char *gs_gl_egl_device(const void *impl);
 void gs_gl_egl_free(void *impl);
 
 #endif

@@ -4,6 +4,7 @@
  * platform (Mesa's llvmpipe, no X, no DRM node needed), then any device at
  * all. The GL_RENDERER of the context made is what the run's log and the
  * golden identity report, so a GPU is never mistaken for llvmpipe. */
+#include <stdio.h>
 #include <string.h>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -14,6 +15,7 @@
 typedef struct egl_impl {
     EGLDisplay dpy;
     EGLContext ctx;
+    char device[256]; /* which display was chosen, for the log and summary.json */
 } egl_impl;
 
 /* A device is software when it says so (Mesa's llvmpipe device). */
@@ -27,7 +29,8 @@ static int device_is_software(EGLDeviceEXT dev)
 
 /* The first device of the wanted kind that initialises (Mesa may list
  * render nodes it cannot use, so each is tried). */
-static EGLDisplay open_device(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display, int hardware_only)
+static EGLDisplay open_device(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display, int hardware_only, char *what,
+                              size_t what_size)
 {
     PFNEGLQUERYDEVICESEXTPROC query_devices = (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
     if (!query_devices) return EGL_NO_DISPLAY;
@@ -37,22 +40,36 @@ static EGLDisplay open_device(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display, int h
     for (EGLint i = 0; i < n; i++) {
         if (hardware_only && device_is_software(devices[i])) continue;
         EGLDisplay dpy = get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], NULL);
-        if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) return dpy;
+        if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) {
+            PFNEGLQUERYDEVICESTRINGEXTPROC query_string =
+                (PFNEGLQUERYDEVICESTRINGEXTPROC)eglGetProcAddress("eglQueryDeviceStringEXT");
+            const char *node = NULL;
+#ifdef EGL_DRM_DEVICE_FILE_EXT
+            const char *ext = query_string ? query_string(devices[i], EGL_EXTENSIONS) : NULL;
+            if (ext && strstr(ext, "EGL_EXT_device_drm")) node = query_string(devices[i], EGL_DRM_DEVICE_FILE_EXT);
+#endif
+            snprintf(what, what_size, "EGL device %d of %d (%s%s%s)", (int)i, (int)n,
+                     device_is_software(devices[i]) ? "software" : "hardware", node ? ", " : "", node ? node : "");
+            return dpy;
+        }
     }
     return EGL_NO_DISPLAY;
 }
 
-static EGLDisplay open_display(void)
+static EGLDisplay open_display(char *what, size_t what_size)
 {
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_display =
         (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
     if (!get_display) return EGL_NO_DISPLAY;
-    EGLDisplay dpy = open_device(get_display, 1);
+    EGLDisplay dpy = open_device(get_display, 1, what, what_size);
     if (dpy != EGL_NO_DISPLAY) return dpy;
     EGLint major, minor;
     dpy = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
-    if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) return dpy;
-    return open_device(get_display, 0);
+    if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, &major, &minor)) {
+        snprintf(what, what_size, "EGL surfaceless platform (no hardware device)");
+        return dpy;
+    }
+    return open_device(get_display, 0, what, what_size);
 }
 
 void *gs_gl_egl_make(gs_error *err)
@@ -65,7 +82,7 @@ void *gs_gl_egl_make(gs_error *err)
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "", "out of memory");
         return NULL;
     }
-    e->dpy = open_display();
+    e->dpy = open_display(e->device, sizeof e->device);
     if (e->dpy == EGL_NO_DISPLAY) {
         gs_error_set(err, GS_ERR_INTERNAL, "", 0, "render.backend",
                      "EGL: no surfaceless or device display could be initialised");
@@ -90,6 +107,8 @@ fail:
     gs_gl_egl_free(e);
     return NULL;
 }
+
+const char *gs_gl_egl_device(const void *impl) { return ((const egl_impl *)impl)->device; }
 
 int gs_gl_egl_make_current(void *impl)
 {

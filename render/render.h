@@ -73,6 +73,8 @@ const gs_camera *gs_renderer_camera(const gs_renderer *r);
 void gs_renderer_reset(gs_renderer *r);
 const char *gs_renderer_gl_renderer(const gs_renderer *r);
 const char *gs_renderer_gl_version(const gs_renderer *r);
+const char *gs_renderer_gl_vendor(const gs_renderer *r);
+const char *gs_renderer_gl_device(const gs_renderer *r); /* see gs_gl_context_device */
 int gs_renderer_samples(const gs_renderer *r);
 /* The anti-aliasing in effect (MSAA falls back to none without samples). */
 gs_aa_mode gs_renderer_aa(const gs_renderer *r);

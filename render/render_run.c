@@ -213,6 +213,8 @@ int gs_render_run(const gs_render_run_desc *d, gs_record *rec, gs_render_run_res
     }
     snprintf(res->gl_renderer, sizeof res->gl_renderer, "%s", gs_renderer_gl_renderer(r));
     snprintf(res->gl_version, sizeof res->gl_version, "%s", gs_renderer_gl_version(r));
+    snprintf(res->gl_vendor, sizeof res->gl_vendor, "%s", gs_renderer_gl_vendor(r));
+    snprintf(res->gl_device, sizeof res->gl_device, "%s", gs_renderer_gl_device(r));
     gs_video_desc vd = {.path = d->video_path,
                         .width = frame_w,
                         .height = frame_h,

@@ -52,7 +52,8 @@ typedef struct gs_render_run_result {
     long pngs;
     double wall_s;
     char codec[32];
-    char gl_renderer[128], gl_version[128];
+    char gl_renderer[128], gl_version[128], gl_vendor[128];
+    char gl_device[256]; /* the OSMesa / EGL device or platform used */
 } gs_render_run_result;
 
 /* Runs the pipeline; rec (initialised by the caller) receives the run's

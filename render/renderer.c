@@ -137,6 +137,8 @@ void gs_renderer_free(gs_renderer *r)
 const gs_camera *gs_renderer_camera(const gs_renderer *r) { return &r->cam; }
 const char *gs_renderer_gl_renderer(const gs_renderer *r) { return gs_gl_context_renderer(r->ctx); }
 const char *gs_renderer_gl_version(const gs_renderer *r) { return gs_gl_context_version(r->ctx); }
+const char *gs_renderer_gl_vendor(const gs_renderer *r) { return gs_gl_context_vendor(r->ctx); }
+const char *gs_renderer_gl_device(const gs_renderer *r) { return gs_gl_context_device(r->ctx); }
 int gs_renderer_samples(const gs_renderer *r) { return r->post.samples; }
 gs_aa_mode gs_renderer_aa(const gs_renderer *r) { return r->post.mode; }
 

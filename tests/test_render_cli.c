@@ -113,6 +113,20 @@ static void test_mp4_decodes_back(void **state)
     }
     snprintf(path, sizeof path, "%s/summary.json", dir);
     assert_true(cli_path_exists(path));
+    /* the render's summary says what drew the frames (no GPU here: OSMesa on llvmpipe) */
+    size_t jn;
+    char *js = cli_read_file(path, &jn);
+    assert_non_null(js);
+    assert_non_null(strstr(js, "\"render\": {"));
+    assert_non_null(strstr(js, "\"device\": \"OSMesa"));
+    assert_non_null(strstr(js, "\"gl_renderer\": \"llvmpipe"));
+    assert_non_null(strstr(js, "\"gl_vendor\": \""));
+    free(js);
+    snprintf(path2, sizeof path2, "%s/summary.json", run_dir);
+    js = cli_read_file(path2, &jn);
+    assert_non_null(js);
+    assert_null(strstr(js, "\"gl_renderer\"")); /* glidesim run: no renderer block */
+    free(js);
 }
 
 static uint8_t *read_frame(const char *dir, int k)
