@@ -22,6 +22,7 @@ struct gs_sim {
     gs_step_stats stats;
     gs_umbilical_tensions last; /* of the last step */
     double prev_rudder_rad;
+    double *cable_buf; /* one cable frame's nodes, tensions, strains (push_cable_frame) */
 };
 
 static int vehicle_is_zero(const gs_vehicle *v) { return v->sf.body.mass_kg == 0.0 && v->sg.body.mass_kg == 0.0; }
@@ -113,6 +114,12 @@ gs_sim *gs_sim_make(const gs_sim_desc *in, gs_error *err)
         free(s);
         return NULL;
     }
+    size_t nn = (size_t)s->model.umbilical.n_nodes;
+    if (!(s->cable_buf = malloc((3 * nn + 2 * (nn - 1)) * sizeof *s->cable_buf))) {
+        gs_error_set(err, GS_ERR_INTERNAL, NULL, 0, NULL, "out of memory");
+        gs_sim_free(s);
+        return NULL;
+    }
     s->n_steps = (long)floor(s->desc.duration_s / s->desc.dt_s + 0.5);
     s->out_every = (long)floor(s->desc.output_period_s / s->desc.dt_s + 0.5);
     gs_model_initial_state(&s->model, s->desc.initial_heading_rad, s->y);
@@ -127,6 +134,7 @@ void gs_sim_free(gs_sim *s)
     if (!s) return;
     gs_model_free(&s->model);
     gs_wave_field_free(&s->wf);
+    free(s->cable_buf);
     free(s);
 }
 
@@ -242,18 +250,17 @@ void gs_sim_observe_umbilical(gs_sim *s, const gs_umbilical_observer *o)
     gs_umbilical_observe(&s->model.umbilical, o);
 }
 
-/* One frame of the cable record at the current time. */
+/* One frame of the cable record at the current time (into the sim's own
+ * buffer: nothing is allocated per frame but the record's growth). */
 static int push_cable_frame(const gs_sim *s, gs_cable_record *c)
 {
-    size_t nn = (size_t)c->n_nodes;
-    double *buf = malloc((3 * nn + 2 * (nn - 1)) * sizeof *buf);
-    if (!buf) return -1;
+    size_t nn = (size_t)s->model.umbilical.n_nodes;
+    if ((size_t)c->n_nodes != nn) return -1;
+    double *buf = s->cable_buf;
     gs_body_state sf, sg;
     body_states(s, &sf, &sg);
     gs_umbilical_snapshot(&s->model.umbilical, &sf, &sg, buf, buf + 3 * nn, buf + 3 * nn + (nn - 1));
-    int rc = gs_cable_record_push_frame(c, gs_sim_time(s), buf, buf + 3 * nn, buf + 3 * nn + (nn - 1));
-    free(buf);
-    return rc;
+    return gs_cable_record_push_frame(c, gs_sim_time(s), buf, buf + 3 * nn, buf + 3 * nn + (nn - 1));
 }
 
 int gs_sim_record_cable_step(const gs_sim *s, gs_record *rec)
