@@ -254,6 +254,7 @@ typedef struct scheduler {
     double t0;
     int tty;
     double last_line;
+    sigset_t parent_mask; /* the mask before SIGCHLD was blocked: the cases get it back */
 } scheduler;
 
 static void progress(scheduler *s, int final)
@@ -297,7 +298,10 @@ static int spawn(scheduler *s, int slot)
     fflush(NULL);
     pid_t pid = fork();
     if (pid < 0) return -1;
-    if (pid == 0) child(s, ci);
+    if (pid == 0) {
+        sigprocmask(SIG_SETMASK, &s->parent_mask, NULL);
+        child(s, ci);
+    }
     s->pids[slot] = pid;
     s->slot_case[slot] = ci;
     s->next++;
@@ -362,15 +366,22 @@ static void stop_children(scheduler *s)
     }
 }
 
-static void sleep_s(double s)
+/* Waits until a case process ends (SIGCHLD, blocked since run_cases began,
+ * so one that ended since the last waitpid is still pending), a SIGINT or
+ * SIGTERM arrives (sigtimedwait is never restarted, whatever SA_RESTART
+ * says), or at most a quarter second passes. A fixed 20 ms poll used to
+ * cost a -j 1 sweep 10 ms of idle core per case on average. */
+static void wait_for_child(void)
 {
-    struct timespec ts = {(time_t)s, (long)((s - (double)(time_t)s) * 1e9)};
-    nanosleep(&ts, NULL); /* a signal ends it early */
+    sigset_t chld;
+    sigemptyset(&chld);
+    sigaddset(&chld, SIGCHLD);
+    struct timespec ts = {0, 250000000L};
+    sigtimedwait(&chld, NULL, &ts);
 }
 
-static int run_cases(scheduler *s)
+static int schedule(scheduler *s)
 {
-    gs_interrupt_install();
     s->t0 = now_s();
     s->tty = isatty(2);
     while ((s->next < s->ntodo || s->running > 0) && !gs_interrupted()) {
@@ -386,8 +397,7 @@ static int run_cases(scheduler *s)
             reap(s, pid, status);
             if (s->done < s->ntodo) progress(s, 0); /* the last line is the final one */
         } else {
-            /* polled: the interrupt handler restarts system calls, a sleep it ends */
-            sleep_s(0.02);
+            wait_for_child();
         }
     }
     if (gs_interrupted()) {
@@ -401,6 +411,19 @@ static int run_cases(scheduler *s)
     }
     progress(s, 1);
     return 0;
+}
+
+/* SIGCHLD is blocked while cases run, so wait_for_child cannot miss one. */
+static int run_cases(scheduler *s)
+{
+    gs_interrupt_install();
+    sigset_t chld;
+    sigemptyset(&chld);
+    sigaddset(&chld, SIGCHLD);
+    sigprocmask(SIG_BLOCK, &chld, &s->parent_mask);
+    int rc = schedule(s);
+    sigprocmask(SIG_SETMASK, &s->parent_mask, NULL);
+    return rc;
 }
 
 /* The results.nc writer; NULL after a message naming the module to install. */
