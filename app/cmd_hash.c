@@ -33,28 +33,20 @@ static void print_json(const hash_row *rows, int n)
     gs_json j;
     gs_json_init(&j, stdout, 0);
     gs_json_object_begin(&j);
-    gs_json_key(&j, "program");
-    gs_json_string(&j, "glidesim");
-    gs_json_key(&j, "version");
-    gs_json_string(&j, GLIDESIM_VERSION);
-    gs_json_key(&j, "exact_hash");
-    gs_json_string(&j, GS_EXACT_HASH_NAME " of uint32le width, uint32le height, RGBA8 rows top-down");
-    gs_json_key(&j, "perceptual_hash");
-    gs_json_string(&j, GS_PHASH_NAME ": 64-bit DCT pHash of 32x32 area-averaged BT.601 luma");
+    gs_json_member_string(&j, "program", "glidesim");
+    gs_json_member_string(&j, "version", GLIDESIM_VERSION);
+    gs_json_member_string(&j, "exact_hash",
+                          GS_EXACT_HASH_NAME " of uint32le width, uint32le height, RGBA8 rows top-down");
+    gs_json_member_string(&j, "perceptual_hash", GS_PHASH_NAME ": 64-bit DCT pHash of 32x32 area-averaged BT.601 luma");
     gs_json_key(&j, "images");
     gs_json_array_begin(&j);
     for (int i = 0; i < n; i++) {
         gs_json_object_begin(&j);
-        gs_json_key(&j, "path");
-        gs_json_string(&j, rows[i].path);
-        gs_json_key(&j, "width");
-        gs_json_int(&j, rows[i].width);
-        gs_json_key(&j, "height");
-        gs_json_int(&j, rows[i].height);
-        gs_json_key(&j, "exact");
-        gs_json_string(&j, rows[i].exact);
-        gs_json_key(&j, "phash");
-        gs_json_string(&j, rows[i].phash);
+        gs_json_member_string(&j, "path", rows[i].path);
+        gs_json_member_int(&j, "width", rows[i].width);
+        gs_json_member_int(&j, "height", rows[i].height);
+        gs_json_member_string(&j, "exact", rows[i].exact);
+        gs_json_member_string(&j, "phash", rows[i].phash);
         gs_json_object_end(&j);
     }
     gs_json_array_end(&j);

@@ -56,8 +56,7 @@ static void slack(gs_json *j, const gs_umbilical_summary *u)
         num(j, "duration_s", s->duration_s);
         integer(j, "segment", s->segment);
         num(j, "arc_length_m", s->arc_m);
-        gs_json_key(j, "open");
-        gs_json_bool(j, s->open);
+        gs_json_member_bool(j, "open", s->open);
         gs_json_object_end(j);
     }
     gs_json_array_end(j);
@@ -104,8 +103,7 @@ void gs_output_umbilical_write_json(FILE *f, int indent, const gs_umbilical_lega
         slack(&j, u);
         snaps(&j, &u->events);
         const gs_extreme_estimate *x = &u->extreme_top;
-        gs_json_key(&j, "peak_distribution");
-        gs_json_string(&j, "weibull");
+        gs_json_member_string(&j, "peak_distribution", "weibull");
         integer(&j, "peak_count", (long long)x->n_peaks);
         num(&j, "peak_rate_hz", x->peak_rate_hz);
         num(&j, "peak_weibull_shape", x->fit.n ? x->fit.shape : NAN);

@@ -39,26 +39,21 @@ static int write_record(const gs_run_dir *rd, const gs_sweep_case *k, int ok, co
     gs_json j;
     gs_json_init(&j, af.f, 0);
     gs_json_object_begin(&j);
-    gs_json_key(&j, "case_id");
-    gs_json_string(&j, k->id);
-    gs_json_key(&j, "status");
-    gs_json_string(&j, ok ? "ok" : "failed");
+    gs_json_member_string(&j, "case_id", k->id);
+    gs_json_member_string(&j, "status", ok ? "ok" : "failed");
     gs_json_key(&j, "message");
     if (message)
         gs_json_string(&j, message);
     else
         gs_json_null(&j);
-    gs_json_key(&j, "seed");
-    gs_json_uint64(&j, k->seed);
+    gs_json_member_uint64(&j, "seed", k->seed);
     gs_json_key(&j, "overrides");
     gs_json_array_begin(&j);
     for (int i = 0; i < k->nsets; i++) gs_json_string(&j, k->sets[i]);
     gs_json_array_end(&j);
     /* run-to-run: read only into timing.csv, never into results.csv */
-    gs_json_key(&j, "wall_s");
-    gs_json_number(&j, wall_s);
-    gs_json_key(&j, "host");
-    gs_json_string(&j, host);
+    gs_json_member_number(&j, "wall_s", wall_s);
+    gs_json_member_string(&j, "host", host);
     gs_json_object_end(&j);
     fputc('\n', af.f);
     if (gs_atomic_commit(&af, err)) {

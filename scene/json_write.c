@@ -173,3 +173,33 @@ void gs_json_string(gs_json *j, const char *s)
 }
 
 void gs_json_value_written(gs_json *j) { j->after_key = 0; }
+
+void gs_json_member_number(gs_json *j, const char *key, double v)
+{
+    gs_json_key(j, key);
+    gs_json_number(j, v);
+}
+
+void gs_json_member_int(gs_json *j, const char *key, long long v)
+{
+    gs_json_key(j, key);
+    gs_json_int(j, v);
+}
+
+void gs_json_member_uint64(gs_json *j, const char *key, uint64_t v)
+{
+    gs_json_key(j, key);
+    gs_json_uint64(j, v);
+}
+
+void gs_json_member_bool(gs_json *j, const char *key, int v)
+{
+    gs_json_key(j, key);
+    gs_json_bool(j, v);
+}
+
+void gs_json_member_string(gs_json *j, const char *key, const char *s)
+{
+    gs_json_key(j, key);
+    gs_json_string(j, s);
+}

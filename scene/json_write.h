@@ -34,6 +34,13 @@ void gs_json_uint64(gs_json *j, uint64_t v);
 void gs_json_bool(gs_json *j, int v);
 void gs_json_null(gs_json *j);
 void gs_json_string(gs_json *j, const char *s);
+/* A key and its value in one call: the object members summary.json and the
+ * sweep tables are made of. */
+void gs_json_member_number(gs_json *j, const char *key, double v);
+void gs_json_member_int(gs_json *j, const char *key, long long v);
+void gs_json_member_uint64(gs_json *j, const char *key, uint64_t v);
+void gs_json_member_bool(gs_json *j, const char *key, int v);
+void gs_json_member_string(gs_json *j, const char *key, const char *s);
 /* After gs_json_key, the caller wrote the value itself (e.g. with another
  * writer, as gs_scene_write_json does). */
 void gs_json_value_written(gs_json *j);

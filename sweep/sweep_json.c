@@ -48,12 +48,9 @@ static void write_scatter(gs_json *j, const gs_sweep_scatter *sc)
         return;
     }
     gs_json_object_begin(j);
-    gs_json_key(j, "hs_key");
-    gs_json_string(j, sc->hs_key);
-    gs_json_key(j, "period_key");
-    gs_json_string(j, sc->period_key);
-    gs_json_key(j, "speed_threshold_m_s");
-    gs_json_number(j, sc->speed_threshold_m_s);
+    gs_json_member_string(j, "hs_key", sc->hs_key);
+    gs_json_member_string(j, "period_key", sc->period_key);
+    gs_json_member_number(j, "speed_threshold_m_s", sc->speed_threshold_m_s);
     gs_json_key(j, "bins");
     gs_json_array_begin(j);
     for (int b = 0; b < sc->nbins; b++) {
@@ -62,8 +59,7 @@ static void write_scatter(gs_json *j, const gs_sweep_scatter *sc)
         number_pair(j, "hs_m", bin->hs_lo_m, bin->hs_hi_m);
         number_pair(j, "period_s", bin->period_lo_s, bin->period_hi_s);
         number_pair(j, "run_at_hs_m_period_s", bin->hs_m, bin->period_s);
-        gs_json_key(j, "weight");
-        gs_json_number(j, bin->weight);
+        gs_json_member_number(j, "weight", bin->weight);
         gs_json_object_end(j);
     }
     gs_json_array_end(j);
@@ -75,12 +71,9 @@ void gs_sweep_write_resolved_json(const gs_sweep *sw, FILE *f)
     gs_json j;
     gs_json_init(&j, f, 0);
     gs_json_object_begin(&j);
-    gs_json_key(&j, "base");
-    gs_json_string(&j, sw->base_path);
-    gs_json_key(&j, "seed");
-    gs_json_uint64(&j, sw->seed);
-    gs_json_key(&j, "seeds");
-    gs_json_int(&j, sw->nseeds);
+    gs_json_member_string(&j, "base", sw->base_path);
+    gs_json_member_uint64(&j, "seed", sw->seed);
+    gs_json_member_int(&j, "seeds", sw->nseeds);
     gs_json_key(&j, "seed_list");
     if (sw->seed_list) {
         gs_json_array_begin_inline(&j);

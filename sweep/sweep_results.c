@@ -389,14 +389,10 @@ void gs_climate_write_json(const gs_sweep *sw, const gs_climate *cl, FILE *f)
     gs_json j;
     gs_json_init(&j, f, 0);
     gs_json_object_begin(&j);
-    gs_json_key(&j, "sweep");
-    gs_json_string(&j, sw->name);
-    gs_json_key(&j, "bins");
-    gs_json_int(&j, cl->nbins);
-    gs_json_key(&j, "cases_ok");
-    gs_json_int(&j, cl->cases_ok);
-    gs_json_key(&j, "cases_failed");
-    gs_json_int(&j, cl->cases_failed);
+    gs_json_member_string(&j, "sweep", sw->name);
+    gs_json_member_int(&j, "bins", cl->nbins);
+    gs_json_member_int(&j, "cases_ok", cl->cases_ok);
+    gs_json_member_int(&j, "cases_failed", cl->cases_failed);
     key_number(&j, "weight_covered", cl->weight_covered);
     key_number(&j, "speed_threshold_m_s", cl->speed_threshold_m_s);
     key_number(&j, "expected_sg_speed_m_s", cl->expected_sg_speed_m_s);
@@ -415,8 +411,7 @@ void gs_climate_write_json(const gs_sweep *sw, const gs_climate *cl, FILE *f)
         key_number(&j, "run_hs_m", bin->hs_m);
         key_number(&j, "run_period_s", bin->period_s);
         key_number(&j, "weight", bin->weight);
-        gs_json_key(&j, "cases_ok");
-        gs_json_int(&j, cl->bin_cases_ok[b]);
+        gs_json_member_int(&j, "cases_ok", cl->bin_cases_ok[b]);
         key_number(&j, "sg_speed_mean_m_s", cl->bin_speed_m_s[b]);
         key_number(&j, "sg_speed_seed_std_m_s", cl->bin_speed_spread_m_s[b]);
         key_number(&j, "slack_fraction", cl->bin_slack_fraction[b]);
