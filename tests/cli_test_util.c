@@ -196,3 +196,21 @@ int cli_wait_for_file(const char *path, const char *needle, double timeout_s)
     }
     return -1;
 }
+
+int cli_staging_left(const char *dir)
+{
+    char parent[1024];
+    snprintf(parent, sizeof parent, "%s", dir);
+    char *slash = strrchr(parent, '/');
+    assert_non_null(slash);
+    *slash = '\0';
+    char prefix[300];
+    snprintf(prefix, sizeof prefix, ".%s.glidesim-staging.", slash + 1);
+    DIR *d = opendir(parent);
+    assert_non_null(d);
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) n += !strncmp(e->d_name, prefix, strlen(prefix));
+    closedir(d);
+    return n;
+}

@@ -37,6 +37,9 @@ int cli_path_exists(const char *path);
 /* Entries in a folder (excluding . and .., and the run folder's lock file
  * .glidesim.lock), -1 if it cannot be read. */
 int cli_dir_count(const char *path);
+/* How many staging folders of the run folder dir (.NAME.glidesim-staging.PID
+ * beside it) are left. */
+int cli_staging_left(const char *dir);
 
 /* Starts $GLIDESIM with args in the background (stdout discarded, stderr
  * to err_path) and returns its pid, for tests of concurrent runs and

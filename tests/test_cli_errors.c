@@ -19,15 +19,6 @@ static void expect_stderr(const cli_result *r, const char *text)
     if (!strstr(r->err, text)) fail_msg("stderr lacks '%s':\n%s", text, r->err);
 }
 
-static char *read_in(const char *dir, const char *name, size_t *len)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    char *s = cli_read_file(path, len);
-    if (!s) fail_msg("cannot read %s", path);
-    return s;
-}
-
 static void test_bad_scene_creates_nothing(void **state)
 {
     (void)state;
@@ -97,7 +88,7 @@ static void test_divergence_writes_nothing(void **state)
     cli_result_free(&r);
     /* Only the partial rows, under a name that says so. */
     assert_int_equal(cli_dir_count(dir), 1);
-    char *partial = read_in(dir, "timeseries.partial.csv", NULL);
+    char *partial = cli_read_in(dir, "timeseries.partial.csv", NULL);
     assert_true(!strncmp(partial, CLI_CSV_HEADER, strlen(CLI_CSV_HEADER)));
     free(partial);
     /* A later good run into the same folder leaves one run there, not two. */

@@ -17,15 +17,6 @@
 
 #include "cli_test_util.h"
 
-static char *read_in(const char *dir, const char *name, size_t *len)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    char *s = cli_read_file(path, len);
-    if (!s) fail_msg("cannot read %s", path);
-    return s;
-}
-
 /* Runs a short turning_B (duration as "sim.duration_s=N") into dir, with
  * one more --set if extra_set is not NULL. */
 static cli_result run_short(const char *dir, const char *duration, const char *extra_set)
@@ -55,7 +46,7 @@ static void test_run_short_scene(void **state)
     assert_int_equal(cli_dir_count(dir),
                      2); /* CSV, summary (spring: no umbilical.nc): no temporary files left behind */
 
-    char *csv = read_in(dir, "timeseries.csv", NULL);
+    char *csv = cli_read_in(dir, "timeseries.csv", NULL);
     size_t hlen = strlen(CLI_CSV_HEADER);
     assert_true(!strncmp(csv, CLI_CSV_HEADER, hlen) && csv[hlen] == '\n');
     /* 20 s at the default 10 Hz, both ends included: 201 rows. */
@@ -118,11 +109,11 @@ static void test_same_seed_same_bytes(void **state)
     cli_expect_status(&r, 0);
     cli_result_free(&r);
     size_t la, lb, lc;
-    char *csv_a = read_in(a, "timeseries.csv", &la), *csv_b = read_in(b, "timeseries.csv", &lb);
-    char *csv_c = read_in(c, "timeseries.csv", &lc);
+    char *csv_a = cli_read_in(a, "timeseries.csv", &la), *csv_b = cli_read_in(b, "timeseries.csv", &lb);
+    char *csv_c = cli_read_in(c, "timeseries.csv", &lc);
     assert_true(la == lb && !memcmp(csv_a, csv_b, la));
     assert_false(la == lc && !memcmp(csv_a, csv_c, la));
-    char *js_a = read_in(a, "summary.json", &la), *js_b = read_in(b, "summary.json", &lb);
+    char *js_a = cli_read_in(a, "summary.json", &la), *js_b = cli_read_in(b, "summary.json", &lb);
     /* The summaries name their own folder nowhere, so they match too. */
     assert_true(la == lb && !memcmp(js_a, js_b, la));
     free(csv_a), free(csv_b), free(csv_c), free(js_a), free(js_b);
@@ -163,7 +154,7 @@ static void test_replaces_old_outputs(void **state)
     cli_result r = run_short(dir, "sim.duration_s=1", NULL);
     cli_expect_status(&r, 0);
     cli_result_free(&r);
-    char *csv = read_in(dir, "timeseries.csv", NULL);
+    char *csv = cli_read_in(dir, "timeseries.csv", NULL);
     assert_true(!strncmp(csv, "t_s,", 4));
     free(csv);
     assert_false(cli_path_exists(path));

@@ -28,15 +28,6 @@
 #define N_TINY 8
 #define BASE   "base: " GLIDESIM_SOURCE_DIR "/scenes/sweeps/base_B_straight.yaml\n"
 
-static char *read_in(const char *dir, const char *name)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    char *s = cli_read_file(path, NULL);
-    if (!s) fail_msg("cannot read %s", path);
-    return s;
-}
-
 /* The two folders' results.nc hold the same bytes. */
 static void expect_same_nc(const char *a, const char *b)
 {
@@ -63,7 +54,7 @@ static char *reference_results(void)
     cli_fresh_dir("sweep_ref", dir, sizeof REF_DIR);
     const char *args[] = {"sweep", TINY, "-o", dir, "-j", "1", "-q", NULL};
     run_expect(args, 0);
-    return read_in(dir, "results.csv");
+    return cli_read_in(dir, "results.csv", NULL);
 }
 
 static void test_jobs_and_shards_identical(void **state)
@@ -83,7 +74,7 @@ static void test_jobs_and_shards_identical(void **state)
     cli_fresh_dir("sweep_j2", dir, sizeof dir);
     const char *j2[] = {"sweep", TINY, "-o", dir, "-j", "2", "-q", NULL};
     run_expect(j2, 0);
-    char *got = read_in(dir, "results.csv");
+    char *got = cli_read_in(dir, "results.csv", NULL);
     assert_string_equal(got, ref);
     free(got);
     expect_same_nc(dir, REF_DIR);
@@ -117,7 +108,7 @@ static void test_jobs_and_shards_identical(void **state)
     unlink(results);
     const char *merge[] = {"sweep", "merge", dir, "-q", NULL};
     run_expect(merge, 0);
-    got = read_in(dir, "results.csv");
+    got = cli_read_in(dir, "results.csv", NULL);
     assert_string_equal(got, ref);
     free(got);
     expect_same_nc(dir, REF_DIR);
@@ -188,7 +179,7 @@ static void interrupt_and_resume(int sig, const char *name)
         cli_fresh_dir("sweep_slow_ref", dir, sizeof ref_dir);
         const char *args[] = {"sweep", "tests/data/sweep_slow.yaml", "-o", dir, "-j", "2", "-q", NULL};
         run_expect(args, 0);
-        ref = read_in(dir, "results.csv");
+        ref = cli_read_in(dir, "results.csv", NULL);
     }
     char dir[1024];
     cli_fresh_dir(name, dir, sizeof dir);
@@ -224,7 +215,7 @@ static void interrupt_and_resume(int sig, const char *name)
 
     const char *args[] = {"sweep", "tests/data/sweep_slow.yaml", "-o", dir, "-j", "2", "-q", NULL};
     run_expect(args, 0);
-    char *got = read_in(dir, "results.csv");
+    char *got = cli_read_in(dir, "results.csv", NULL);
     assert_string_equal(got, ref);
     expect_same_nc(dir, ref_dir);
     double after[N_TINY];
@@ -260,7 +251,7 @@ static void test_failing_case_recorded(void **state)
     assert_non_null(strstr(r.err, "case 0001 failed"));
     assert_non_null(strstr(r.err, "diverged"));
     cli_result_free(&r);
-    char *res = read_in(dir, "results.csv");
+    char *res = cli_read_in(dir, "results.csv", NULL);
     /* the cases either side ran; the failing one has its message */
     assert_non_null(strstr(res, "\n0000,1.25,0.84,"));
     assert_non_null(strstr(res, "\n0002,0.5,1,"));
@@ -297,7 +288,7 @@ static void test_failing_case_recorded(void **state)
     case_json_mtimes(dir, after, 3);
     assert_true(after[0] == before[0] && after[2] == before[2]);
     assert_true(after[1] > before[1]);
-    char *again = read_in(dir, "results.csv");
+    char *again = cli_read_in(dir, "results.csv", NULL);
     assert_string_equal(again, res);
     free(again);
     free(res);
@@ -333,13 +324,13 @@ static void test_climate_only_for_pure_scatter(void **state)
         /* the weighted table is printed only with climate.json */
         assert_int_equal(strstr(r.out, "expected SG speed") != NULL, i == 0);
         cli_result_free(&r);
-        char *res = read_in(out, "results.csv");
+        char *res = cli_read_in(out, "results.csv", NULL);
         assert_non_null(strstr(res, ",weight,"));
         free(res);
         snprintf(path, sizeof path, "%s/climate.json", out);
         assert_int_equal(cli_path_exists(path), i == 0);
         if (i == 0) {
-            char *cj = read_in(out, "climate.json");
+            char *cj = cli_read_in(out, "climate.json", NULL);
             assert_non_null(strstr(cj, "\"expected_sg_speed_m_s\": "));
             assert_non_null(strstr(cj, "\"weight_covered\": 1,"));
             free(cj);

@@ -6,7 +6,6 @@
  * else (no new figures beside an old index.html). Before, report did not
  * catch signals and died with them. */
 #define _POSIX_C_SOURCE 200809L
-#include <dirent.h>
 #include <setjmp.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -28,25 +27,6 @@ static double now_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* Entries beside dir that are its staging folders. */
-static int staging_left(const char *dir)
-{
-    char parent[1024];
-    snprintf(parent, sizeof parent, "%s", dir);
-    char *slash = strrchr(parent, '/');
-    assert_non_null(slash);
-    *slash = '\0';
-    char prefix[300];
-    snprintf(prefix, sizeof prefix, ".%s.glidesim-staging.", slash + 1);
-    DIR *d = opendir(parent);
-    assert_non_null(d);
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(d))) n += !strncmp(e->d_name, prefix, strlen(prefix));
-    closedir(d);
-    return n;
 }
 
 /* Starts a report into a folder holding an earlier one (a run folder: the
@@ -85,7 +65,7 @@ static void interrupt_report(const char *name, const char *wait_for, int sig, in
     /* at the next simulation step: a run is about a second, the rest of
      * the report many */
     if (took > 10.0) fail_msg("took %.1f s to stop", took);
-    assert_int_equal(staging_left(dir), 0);
+    assert_int_equal(cli_staging_left(dir), 0);
     assert_int_equal(cli_dir_count(dir), 1); /* index.html; the lock is not counted */
     char *page = cli_read_in(dir, "index.html", NULL);
     assert_string_equal(page, EARLIER);

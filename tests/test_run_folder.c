@@ -7,7 +7,6 @@
  * and the staging folder it leaves is removed by the next run. A folder
  * holding files glidesim did not write is refused and left alone. */
 #define _POSIX_C_SOURCE 200809L
-#include <dirent.h>
 #include <setjmp.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -23,15 +22,6 @@
 
 #define SCENE "scenes/paper/turning_B.yaml"
 
-static char *read_in(const char *dir, const char *name)
-{
-    char path[1200];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    char *s = cli_read_file(path, NULL);
-    if (!s) fail_msg("cannot read %s", path);
-    return s;
-}
-
 static long count_lines(const char *s)
 {
     long n = 0;
@@ -45,25 +35,6 @@ static long summary_samples(const char *json)
     const char *p = strstr(json, "\"samples\":");
     assert_non_null(p);
     return strtol(p + strlen("\"samples\":"), NULL, 10);
-}
-
-/* Entries of the folder holding dir that are dir's staging folders. */
-static int staging_left(const char *dir)
-{
-    char parent[1024];
-    snprintf(parent, sizeof parent, "%s", dir);
-    char *slash = strrchr(parent, '/');
-    assert_non_null(slash);
-    *slash = '\0';
-    char prefix[300];
-    snprintf(prefix, sizeof prefix, ".%s.glidesim-staging.", slash + 1);
-    DIR *d = opendir(parent);
-    assert_non_null(d);
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(d))) n += !strncmp(e->d_name, prefix, strlen(prefix));
-    closedir(d);
-    return n;
 }
 
 static void complete_run(const char *dir, const char *duration)
@@ -95,11 +66,11 @@ static void test_concurrent_runs_one_wins(void **state)
     snprintf(pid_txt, sizeof pid_txt, "pid %ld", (long)winner);
     if (!strstr(loser_err, "in use") || !strstr(loser_err, pid_txt)) fail_msg("refusal says: %s", loser_err);
     /* the folder holds the winner's run, CSV and summary agreeing */
-    char *csv = read_in(dir, "timeseries.csv"), *sum = read_in(dir, "summary.json");
+    char *csv = cli_read_in(dir, "timeseries.csv", NULL), *sum = cli_read_in(dir, "summary.json", NULL);
     long rows = count_lines(csv) - 1;
     assert_int_equal(rows, summary_samples(sum));
     assert_int_equal(rows, sa == 0 ? 3001 : 2501);
-    assert_int_equal(staging_left(dir), 0);
+    assert_int_equal(cli_staging_left(dir), 0);
     free(csv);
     free(sum);
     free(ea);
@@ -129,7 +100,7 @@ static void test_second_run_refused_while_first_runs(void **state)
     assert_non_null(strstr(r.err, dir));
     cli_result_free(&r);
     assert_int_equal(cli_wait(pa), 0);
-    char *sum = read_in(dir, "summary.json");
+    char *sum = cli_read_in(dir, "summary.json", NULL);
     assert_int_equal(summary_samples(sum), 4001);
     free(sum);
     unlink(log_a);
@@ -143,7 +114,7 @@ static void interrupt_run(const char *name, int sig, int expect_status)
     snprintf(log, sizeof log, "%s.err", dir);
     snprintf(lock, sizeof lock, "%s/.glidesim.lock", dir);
     complete_run(dir, "sim.duration_s=3");
-    char *csv0 = read_in(dir, "timeseries.csv"), *sum0 = read_in(dir, "summary.json");
+    char *csv0 = cli_read_in(dir, "timeseries.csv", NULL), *sum0 = cli_read_in(dir, "summary.json", NULL);
     const char *a[] = {"run", SCENE, "--set", "sim.duration_s=20000", "-o", dir, NULL};
     pid_t pa = cli_spawn(a, log);
     char holder[64];
@@ -156,18 +127,18 @@ static void interrupt_run(const char *name, int sig, int expect_status)
     if (st != expect_status) fail_msg("exit status %d, expected %d; stderr:\n%s", st, expect_status, err);
     if (expect_status < 1000) {
         assert_non_null(strstr(err, sig == SIGINT ? "stopped by SIGINT" : "stopped by SIGTERM"));
-        assert_int_equal(staging_left(dir), 0);
+        assert_int_equal(cli_staging_left(dir), 0);
     } else {
-        assert_int_equal(staging_left(dir), 1); /* what a kill -9 leaves ... */
+        assert_int_equal(cli_staging_left(dir), 1); /* what a kill -9 leaves ... */
     }
     /* the earlier run, byte for byte, and nothing else */
-    char *csv1 = read_in(dir, "timeseries.csv"), *sum1 = read_in(dir, "summary.json");
+    char *csv1 = cli_read_in(dir, "timeseries.csv", NULL), *sum1 = cli_read_in(dir, "summary.json", NULL);
     assert_string_equal(csv0, csv1);
     assert_string_equal(sum0, sum1);
     assert_int_equal(cli_dir_count(dir), 2); /* CSV, summary (the spring writes no umbilical.nc) */
     if (expect_status >= 1000) {
         complete_run(dir, "sim.duration_s=2"); /* ... is cleared by the next writer */
-        assert_int_equal(staging_left(dir), 0);
+        assert_int_equal(cli_staging_left(dir), 0);
     }
     free(csv0);
     free(sum0);
